@@ -11,6 +11,7 @@
 //! [`robodyn_core::gravity`], which is exact and cheaper.
 
 use crate::expr::{trace, Graph, Input, NodeId, Sym};
+use robodyn_core::base_parameters;
 use robodyn_core::body::BodyModel;
 use robodyn_core::crba::{self, CrbaWork};
 use robodyn_core::gravity::{self, GravityWork};
@@ -44,8 +45,15 @@ fn variables(input: Input, n: usize) -> Vec<Sym> {
 }
 
 /// Traces one function of a body chain with base-frame `gravity`.
+///
+/// The bodies are first regrouped into base parameters
+/// ([`robodyn_core::base_parameters`]): the same torques, fewer nonzero
+/// constants, so fewer operations survive constant folding.
 pub fn trace_function(bodies: &[BodyModel], gravity: [f64; 3], function: Function) -> Traced {
     let n = bodies.len();
+    let mut regrouped = bodies.to_vec();
+    base_parameters::regroup(&mut regrouped);
+    let bodies = &regrouped[..];
     let (graph, outputs) = trace(|| {
         let q = variables(Input::Position, n);
         if function == Function::Gravity {

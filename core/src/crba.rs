@@ -76,36 +76,15 @@ pub fn mass_matrix<S: Scalar>(
         };
     }
 
-    // Fold each body into its parent, tip first. With `h` the child's first
-    // moment and `I` its inertia about its own origin, both in parent axes,
-    // `o` its origin and `g = h + m o` its first moment about the parent's:
-    //   h_p += g
-    //   I_p += R I R^T + ((h + g).o) 1 - (g o^T + o h^T)
-    // (the parallel-axis shift, `2 (h.o) + m o.o` on the diagonal less
-    // `h o^T + o h^T + m o o^T`, regrouped).
+    // Fold each body into its parent, tip first.
     let mut inward = work.iter_mut().rev();
     if let Some(mut child) = inward.next() {
         for parent in inward {
-            let step = child.step;
-            let o = step.origin;
-            let m = child.mass;
-            let h = step.to_parent(child.first_moment);
-            let rotated = step.sym_to_parent(&child.inertia);
-            let mo = o.scale(m);
-            let g = h + mo;
-            let u = (h + h) + mo;
-            let diagonal = u.dot(o);
-            let shift = Sym3 {
-                xx: diagonal - o.x * u.x,
-                yy: diagonal - o.y * u.y,
-                zz: diagonal - o.z * u.z,
-                xy: -(g.x * o.y + o.x * h.y),
-                xz: -(g.x * o.z + o.x * h.z),
-                yz: -(g.y * o.z + o.y * h.z),
-            };
-            parent.mass = parent.mass + m;
-            parent.first_moment = parent.first_moment + g;
-            parent.inertia = parent.inertia + rotated + shift;
+            let (first_moment, inertia) =
+                in_parent_frame(&child.step, child.mass, child.first_moment, &child.inertia);
+            parent.mass = parent.mass + child.mass;
+            parent.first_moment = parent.first_moment + first_moment;
+            parent.inertia = parent.inertia + inertia;
             child = parent;
         }
     }
@@ -164,4 +143,42 @@ pub fn mass_matrix<S: Scalar>(
         };
         set(0, j, entry);
     }
+}
+
+/// A body's first moment and rotational inertia (mass `m`, first moment `h`
+/// and inertia `I` about its own origin, body axes) seen from its parent:
+/// about the parent's origin, in parent axes, through the body's `step`.
+/// With `h` and `I` rotated into parent axes, `o` the body origin and
+/// `g = h + m o`:
+///
+/// ```text
+/// h_p = g
+/// I_p = R I R^T + ((h + g).o) 1 - (g o^T + o h^T)
+/// ```
+///
+/// (the parallel-axis shift `2 (h.o) + m o.o` on the diagonal, less
+/// `h o^T + o h^T + m o o^T`, regrouped).
+#[inline(always)]
+pub(crate) fn in_parent_frame<S: Scalar>(
+    step: &Step<S>,
+    m: S,
+    first_moment: Vec3<S>,
+    inertia: &Sym3<S>,
+) -> (Vec3<S>, Sym3<S>) {
+    let o = step.origin;
+    let h = step.to_parent(first_moment);
+    let rotated = step.sym_to_parent(inertia);
+    let mo = o.scale(m);
+    let g = h + mo;
+    let u = (h + h) + mo;
+    let diagonal = u.dot(o);
+    let shift = Sym3 {
+        xx: diagonal - o.x * u.x,
+        yy: diagonal - o.y * u.y,
+        zz: diagonal - o.z * u.z,
+        xy: -(g.x * o.y + o.x * h.y),
+        xz: -(g.x * o.z + o.x * h.z),
+        yz: -(g.y * o.z + o.y * h.z),
+    };
+    (g, rotated + shift)
 }

@@ -11,6 +11,8 @@
 //!   composite-rigid-body algorithm, each written *once*, generic over the
 //!   scalar (as Pinocchio templates its algorithms), so the same code runs on
 //!   `f64` here and on a symbolic scalar in `robodyn-codegen`;
+//! - [`base_parameters`]: the inertial parameters regrouped so that the code
+//!   generator traces fewer nonzeros for the same torques;
 //! - [`dynamics`]: the [`Dynamics`] trait and [`NewtonEuler`], the generic
 //!   run-time solver;
 //! - `loader` (feature `yaml`): [`Robot::from_yaml_file`].
@@ -25,6 +27,7 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod base_parameters;
 pub mod body;
 pub mod crba;
 pub mod dynamics;

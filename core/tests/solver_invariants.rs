@@ -309,3 +309,56 @@ fn gravity_equals_newton_euler_at_rest() {
         assert_close(&ne.gravity(&q), &ne.inverse_dynamics(&q, &zero, &zero), 1e-12, "G");
     }
 }
+
+/// Base-parameter regrouping (`robodyn_core::base_parameters`) must leave
+/// every joint torque unchanged: the regrouped bodies, run through the same
+/// solver, give the same `tau`, `M`, `V` and `G` as the originals, for
+/// revolute and prismatic joints anywhere in the chain (the first one
+/// included) and gravity in any direction. And it must actually regroup:
+/// every revolute body gives up its mass.
+#[test]
+fn base_parameters_keep_every_torque() {
+    let mut rng = Rng(0x5eed_ba5e);
+    for case in 0..60 {
+        let mut joints = rng.joints::<6>(case % 2 == 0);
+        if case % 3 == 0 {
+            // A prismatic first joint, and a prismatic joint with a revolute child.
+            for i in [0, 4] {
+                joints[i].joint_type = JointType::Prismatic;
+                joints[i].d = 0.0;
+                joints[i].theta = rng.uniform(-1.0, 1.0);
+            }
+        }
+        let convention = if case % 4 < 2 { Convention::Modified } else { Convention::Standard };
+        let gravity = [rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), -9.81];
+        let original = solver(convention, &joints, gravity);
+        let mut bodies = *original.bodies();
+        robodyn_core::base_parameters::regroup(&mut bodies);
+        for (body, before) in bodies.iter().zip(original.bodies()) {
+            if !body.is_prismatic() {
+                assert_eq!(body.mass, 0.0);
+                assert_eq!(body.inertia[1], 0.0, "I_yy of a revolute body is regrouped");
+            }
+            assert_eq!(body.motor_inertia, before.motor_inertia);
+        }
+        let regrouped = NewtonEuler::from_bodies(bodies, gravity);
+        for _ in 0..5 {
+            let (q, qd, qdd) = (rng.vector::<6>(3.0), rng.vector::<6>(2.0), rng.vector::<6>(5.0));
+            let what = |f: &str| format!("case {case}: {f} after regrouping");
+            assert_close(
+                &regrouped.inverse_dynamics(&q, &qd, &qdd),
+                &original.inverse_dynamics(&q, &qd, &qdd),
+                1e-12,
+                &what("tau"),
+            );
+            assert_close(&regrouped.mass_matrix(&q), &original.mass_matrix(&q), 1e-12, &what("M"));
+            assert_close(
+                &regrouped.coriolis(&q, &qd),
+                &original.coriolis(&q, &qd),
+                1e-12,
+                &what("V"),
+            );
+            assert_close(&regrouped.gravity(&q), &original.gravity(&q), 1e-12, &what("G"));
+        }
+    }
+}
