@@ -2,8 +2,7 @@
 //! maps through `J^T` with the documented sign (virtual work), and the
 //! one-pass tool state matches the kinematics module.
 
-#[path = "analysis_robots.rs"]
-mod robots;
+mod support;
 
 use core::f64::consts::FRAC_PI_2;
 use robodyn::analysis::{
@@ -13,7 +12,8 @@ use robodyn::kinematics::Kinematics;
 use robodyn::model::{Convention, Joint, JointType, Payload, Pose};
 use robodyn::nalgebra::{SVector, Vector3};
 use robodyn::NewtonEuler;
-use robots::*;
+use support::analysis::*;
+use support::*;
 
 /// A prismatic-joint arm (a SCARA with its vertical axis), for the branches
 /// the 6R arms miss.

@@ -2,17 +2,17 @@
 //! (method.md, Table 2), its unreachable variant, singular samples and
 //! joint-space quintics.
 
-#[path = "analysis_robots.rs"]
-mod robots;
+mod support;
 
 use core::f64::consts::PI;
 use robodyn::analysis::*;
 use robodyn::kinematics::{IkError, SphericalWristIk};
 use robodyn::model::{Convention, Pose};
-use robodyn::nalgebra::{Rotation3, SVector, Vector3, Vector6};
+use robodyn::nalgebra::{Rotation3, SVector, Vector3};
 use robodyn::trajectory::{CartesianLine, JointQuintic, ProfileSpec};
 use robodyn::Dynamics;
-use robots::*;
+use support::analysis::*;
+use support::*;
 
 /// method.md: tool down (rpy [pi, 0, 0]) from (0.5, -0.5, 0.5) to
 /// (0.5, 0.5, 0.5) m, two-segment quintic, T = 7.29 s, peak 0.27 m/s.
@@ -36,10 +36,6 @@ fn table_2_loads() -> [Load; 3] {
         Load::point_mass(5.0).with_tool_moment(Vector3::new(0.0, 0.0, 5.0)),
         Load::point_mass(10.0).with_tool_moment(Vector3::new(0.0, 0.0, 10.0)),
     ]
-}
-
-fn twist(v: &Vector3<f64>, w: &Vector3<f64>) -> Vector6<f64> {
-    Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z)
 }
 
 struct Scenario {

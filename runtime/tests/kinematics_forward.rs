@@ -1,13 +1,13 @@
 //! Forward kinematics against hand computation, and the two D-H conventions.
 
-#[path = "kinematics_robots.rs"]
-mod robots;
+mod support;
 
 use core::f64::consts::{FRAC_PI_2, PI};
 use robodyn::kinematics::Kinematics;
 use robodyn::model::{Convention, Pose};
 use robodyn::nalgebra::{Matrix3, SVector, Vector2, Vector3};
-use robots::*;
+use support::kinematics::*;
+use support::*;
 
 const TOL: f64 = 1e-12;
 

@@ -1,14 +1,14 @@
 //! Closed-form inverse kinematics: structure detection, IK∘FK round trips on
 //! every branch, unreachable poses, singular configurations and continuity.
 
-#[path = "kinematics_robots.rs"]
-mod robots;
+mod support;
 
 use core::f64::consts::{FRAC_PI_2, PI};
 use robodyn::kinematics::{Branch, IkError, Kinematics, SphericalWristIk, Unsupported};
 use robodyn::model::{Convention, Joint, Pose};
 use robodyn::nalgebra::{Isometry3, SVector, Vector3};
-use robots::*;
+use support::kinematics::*;
+use support::*;
 
 /// A relative of the two: alpha1 = -pi/2, axis 3 antiparallel to axis 2
 /// (alpha2 = pi), joint-1 offset a1, shoulder offsets d2 and d3, a negative

@@ -1,14 +1,14 @@
 //! The geometric Jacobian and its time derivative against finite differences
 //! of forward kinematics, and the joint rates they give.
 
-#[path = "kinematics_robots.rs"]
-mod robots;
+mod support;
 
 use core::f64::consts::PI;
 use robodyn::kinematics::{IkError, Kinematics, SphericalWristIk};
 use robodyn::model::{Convention, Pose};
 use robodyn::nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
-use robots::*;
+use support::kinematics::*;
+use support::*;
 
 /// The robots the Jacobian is checked on: the seed arm, the PUMA, and a
 /// random arm with two prismatic joints, in both conventions, with a base

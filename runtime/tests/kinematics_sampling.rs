@@ -4,16 +4,16 @@
 //! against the kinematics module's own `J`, `Jd` and LU joint rates on arms
 //! with offsets, rotated bases and tools, in both conventions.
 
-#[path = "kinematics_robots.rs"]
-mod robots;
+mod support;
 
 use core::f64::consts::FRAC_PI_2;
 use robodyn::analysis::sample_cartesian_with_tool;
 use robodyn::kinematics::{Kinematics, SphericalWristIk};
 use robodyn::model::{Convention, Pose};
-use robodyn::nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3, Vector6};
+use robodyn::nalgebra::{Isometry3, Translation3, UnitQuaternion};
 use robodyn::trajectory::{CartesianLine, ProfileSpec};
-use robots::*;
+use support::kinematics::*;
+use support::*;
 
 fn arms() -> Vec<(&'static str, Kinematics<6>)> {
     let base = Pose { xyz: [0.2, -0.3, 0.532], rpy: [0.1, -0.2, 0.7] };
@@ -29,10 +29,6 @@ fn arms() -> Vec<(&'static str, Kinematics<6>)> {
         ("puma with offsets, base, tool", build(Convention::Standard, &with_offsets, &base, &tool)),
         ("puma modified with offsets and base", build(Convention::Modified, &m, &base, &t)),
     ]
-}
-
-fn twist(v: &Vector3<f64>, w: &Vector3<f64>) -> Vector6<f64> {
-    Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z)
 }
 
 #[test]

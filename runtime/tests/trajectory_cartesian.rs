@@ -1,57 +1,15 @@
 //! The Cartesian line: end poses, orthonormality, velocities and
 //! accelerations against finite differences, the degenerate cases.
 
-use nalgebra::{
-    Isometry3, Matrix3, Quaternion, Rotation3, Translation3, Unit, UnitQuaternion, Vector3,
-};
+mod support;
+
+use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use robodyn::trajectory::{skew, CartesianLine, Endpoint, Profile, ProfileSpec, TrajectoryError};
 use std::f64::consts::PI;
-
-struct Rng(u64);
-
-impl Rng {
-    fn next_f64(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next_f64()
-    }
-    fn vector(&mut self, r: f64) -> Vector3<f64> {
-        Vector3::new(self.range(-r, r), self.range(-r, r), self.range(-r, r))
-    }
-    fn unit(&mut self) -> Unit<Vector3<f64>> {
-        loop {
-            let v = self.vector(1.0);
-            if v.norm() > 0.1 && v.norm() < 1.0 {
-                return Unit::new_normalize(v);
-            }
-        }
-    }
-    fn rotation(&mut self) -> Rotation3<f64> {
-        let q = Quaternion::new(
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-        );
-        UnitQuaternion::from_quaternion(q).to_rotation_matrix()
-    }
-}
-
-fn max_abs(m: &Matrix3<f64>) -> f64 {
-    m.iter().fold(0.0, |a: f64, x| a.max(x.abs()))
-}
+use support::{max_abs, orthonormality_error, Rng};
 
 fn rot_diff(a: &Rotation3<f64>, b: &Rotation3<f64>) -> f64 {
     max_abs(&(a.matrix() - b.matrix()))
-}
-
-fn orthonormality_error(r: &Rotation3<f64>) -> f64 {
-    let m = r.matrix();
-    max_abs(&(m.transpose() * m - Matrix3::identity())).max((m.determinant() - 1.0).abs())
 }
 
 const SPECS: [ProfileSpec; 4] = [
@@ -107,7 +65,7 @@ fn check_line(
     let h = 1e-5 * t;
     let mut n = 0;
     while n < 30 {
-        let x = rng.range(2.0 * h, t - 2.0 * h);
+        let x = rng.uniform(2.0 * h, t - 2.0 * h);
         if !smooth && switches.iter().any(|s| (x - s).abs() < 3.0 * h) {
             continue;
         }
@@ -141,9 +99,9 @@ fn check_line(
 
 #[test]
 fn random_lines_hit_both_ends_and_their_rates_match_finite_differences() {
-    let mut rng = Rng(31);
+    let mut rng = Rng::new(31);
     for n in 0..200 {
-        let (pi, pf) = (rng.vector(1.0), rng.vector(1.0));
+        let (pi, pf) = (rng.vector::<3>(-1.0, 1.0), rng.vector::<3>(-1.0, 1.0));
         let (ri, rf) = (rng.rotation(), rng.rotation());
         let l = (pf - pi).norm();
         let line = CartesianLine::new(pi, ri, pf, rf, spec(n % 4, l)).unwrap();
@@ -162,7 +120,7 @@ fn random_lines_hit_both_ends_and_their_rates_match_finite_differences() {
 
 #[test]
 fn no_rotation_rotation_by_pi_and_near_pi() {
-    let mut rng = Rng(37);
+    let mut rng = Rng::new(37);
     let pi = Vector3::new(0.5, -0.5, 0.5);
     let pf = Vector3::new(0.5, 0.5, 0.5);
     let flip =
@@ -173,7 +131,7 @@ fn no_rotation_rotation_by_pi_and_near_pi() {
     ];
     for _ in 0..20 {
         let ri = rng.rotation();
-        let k = rng.unit();
+        let k = rng.unit_vector();
         cases.push((ri, ri, 0.0));
         cases.push((ri, ri * Rotation3::from_axis_angle(&k, PI), PI));
         cases.push((ri, ri * Rotation3::from_axis_angle(&k, PI - 1e-9), PI - 1e-9));
@@ -235,10 +193,10 @@ fn the_scenario_line() {
 
 #[test]
 fn pure_reorientation_runs_the_profile_over_the_angle() {
-    let mut rng = Rng(41);
+    let mut rng = Rng::new(41);
     let p = Vector3::new(0.1, 0.2, 0.3);
     let ri = rng.rotation();
-    let k = rng.unit();
+    let k = rng.unit_vector();
     let rf = ri * Rotation3::from_axis_angle(&k, 1.2);
     // triangle over 1.2 rad in 2 s: peak 1.2 rad/s
     let line = CartesianLine::new(p, ri, p, rf, ProfileSpec::Triangular { duration: 2.0 }).unwrap();
@@ -314,8 +272,9 @@ fn degenerate_and_invalid_lines_are_errors() {
 
 #[test]
 fn samples_are_clamped_and_finite() {
-    let mut rng = Rng(43);
-    let (pi, pf, ri, rf) = (rng.vector(1.0), rng.vector(1.0), rng.rotation(), rng.rotation());
+    let mut rng = Rng::new(43);
+    let (pi, pf, ri, rf) =
+        (rng.vector::<3>(-1.0, 1.0), rng.vector::<3>(-1.0, 1.0), rng.rotation(), rng.rotation());
     let line = CartesianLine::new(pi, ri, pf, rf, ProfileSpec::Quintic { duration: 2.0 }).unwrap();
     assert_eq!(line.sample(f64::NAN), line.sample(0.0));
     assert_eq!(line.sample(-3.0), line.sample(0.0));

@@ -1,39 +1,33 @@
 //! Joint-space quintics.
 
+mod support;
+
 use nalgebra::SVector;
 use robodyn::trajectory::{JointQuintic, JointState, Quintic, TrajectoryError};
-
-struct Rng(u64);
-
-impl Rng {
-    fn next_f64(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next_f64()
-    }
-    fn vec6(&mut self, r: f64) -> SVector<f64, 6> {
-        SVector::from_fn(|_, _| self.range(-r, r))
-    }
-}
+use support::Rng;
 
 #[test]
 fn joint_quintic_meets_boundary_states() {
-    let mut rng = Rng(51);
+    let mut rng = Rng::new(51);
     for _ in 0..100 {
-        let start = JointState { q: rng.vec6(3.0), qd: rng.vec6(1.0), qdd: rng.vec6(1.0) };
-        let end = JointState { q: rng.vec6(3.0), qd: rng.vec6(1.0), qdd: rng.vec6(1.0) };
-        let t = rng.range(0.2, 10.0);
+        let start = JointState {
+            q: rng.vector::<6>(-3.0, 3.0),
+            qd: rng.vector::<6>(-1.0, 1.0),
+            qdd: rng.vector::<6>(-1.0, 1.0),
+        };
+        let end = JointState {
+            q: rng.vector::<6>(-3.0, 3.0),
+            qd: rng.vector::<6>(-1.0, 1.0),
+            qdd: rng.vector::<6>(-1.0, 1.0),
+        };
+        let t = rng.uniform(0.2, 10.0);
         let j = JointQuintic::new(&start, &end, t).unwrap();
         let (a, b) = (j.sample(0.0), j.sample(t));
         assert!((a.q - start.q).amax() <= 1e-12 && (b.q - end.q).amax() <= 1e-12);
         assert!((a.qd - start.qd).amax() <= 1e-12 && (b.qd - end.qd).amax() <= 1e-12);
         assert!((a.qdd - start.qdd).amax() <= 1e-12 && (b.qdd - end.qdd).amax() <= 1e-12);
         // each joint is the scalar quintic
-        let x = rng.range(0.0, t);
+        let x = rng.uniform(0.0, t);
         let s = j.sample(x);
         for i in 0..6 {
             let q = Quintic::new(
@@ -55,13 +49,15 @@ fn joint_quintic_meets_boundary_states() {
 
 #[test]
 fn joint_quintic_derivatives_match_finite_differences() {
-    let mut rng = Rng(53);
+    let mut rng = Rng::new(53);
     for _ in 0..50 {
-        let t = rng.range(0.5, 5.0);
-        let j = JointQuintic::rest_to_rest(&rng.vec6(3.0), &rng.vec6(3.0), t).unwrap();
+        let t = rng.uniform(0.5, 5.0);
+        let j =
+            JointQuintic::rest_to_rest(&rng.vector::<6>(-3.0, 3.0), &rng.vector::<6>(-3.0, 3.0), t)
+                .unwrap();
         for _ in 0..20 {
             let h = 1e-5 * t;
-            let x = rng.range(2.0 * h, t - 2.0 * h);
+            let x = rng.uniform(2.0 * h, t - 2.0 * h);
             let (m, p, q) = (j.sample(x), j.sample(x + h), j.sample(x - h));
             let scale = 6.0 / t;
             assert!(((p.q - q.q) / (2.0 * h) - m.qd).amax() <= 1e-7 * scale);

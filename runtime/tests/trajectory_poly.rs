@@ -1,22 +1,10 @@
 //! Cubic and quintic segments: boundary conditions, analytic derivatives
 //! against finite differences, clamping, errors.
 
+mod support;
+
 use robodyn::trajectory::{Cubic, Quintic, TrajectoryError};
-
-/// xorshift64*: deterministic, dependency-free random numbers.
-struct Rng(u64);
-
-impl Rng {
-    fn next_f64(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next_f64()
-    }
-}
+use support::Rng;
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * (1.0 + b.abs())
@@ -24,15 +12,15 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 
 #[test]
 fn cubic_meets_its_boundary_conditions() {
-    let mut rng = Rng(0x1234_5678);
+    let mut rng = Rng::new(0x1234_5678);
     for _ in 0..200 {
         let (p0, v0, p1, v1) = (
-            rng.range(-3.0, 3.0),
-            rng.range(-2.0, 2.0),
-            rng.range(-3.0, 3.0),
-            rng.range(-2.0, 2.0),
+            rng.uniform(-3.0, 3.0),
+            rng.uniform(-2.0, 2.0),
+            rng.uniform(-3.0, 3.0),
+            rng.uniform(-2.0, 2.0),
         );
-        let t = rng.range(0.05, 20.0);
+        let t = rng.uniform(0.05, 20.0);
         let c = Cubic::new(p0, v0, p1, v1, t).unwrap();
         assert!(close(c.position(0.0), p0, 1e-12));
         assert!(close(c.velocity(0.0), v0, 1e-12));
@@ -48,10 +36,10 @@ fn cubic_meets_its_boundary_conditions() {
 
 #[test]
 fn quintic_meets_its_boundary_conditions() {
-    let mut rng = Rng(0x9e37_79b9);
+    let mut rng = Rng::new(0x9e37_79b9);
     for _ in 0..200 {
-        let v: [f64; 6] = core::array::from_fn(|_| rng.range(-3.0, 3.0));
-        let t = rng.range(0.05, 20.0);
+        let v: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+        let t = rng.uniform(0.05, 20.0);
         let q = Quintic::new(v[0], v[1], v[2], v[3], v[4], v[5], t).unwrap();
         let s0 = q.sample(0.0);
         let s1 = q.sample(t);
@@ -93,7 +81,7 @@ fn check_derivatives(
 ) -> Result<(), String> {
     for _ in 0..n {
         let h = 1e-4 * duration;
-        let t = rng.range(2.0 * h, duration - 2.0 * h);
+        let t = rng.uniform(2.0 * h, duration - 2.0 * h);
         let [p, v, a, j] = f(t);
         let [pp, _, ap, _] = f(t + h);
         let [pm, _, am, _] = f(t - h);
@@ -118,14 +106,14 @@ fn check_derivatives(
 
 #[test]
 fn cubic_derivatives_match_finite_differences() {
-    let mut rng = Rng(42);
+    let mut rng = Rng::new(42);
     for _ in 0..50 {
-        let t = rng.range(0.5, 10.0);
+        let t = rng.uniform(0.5, 10.0);
         let c = Cubic::new(
-            rng.range(-2.0, 2.0),
-            rng.range(-1.0, 1.0),
-            rng.range(-2.0, 2.0),
-            rng.range(-1.0, 1.0),
+            rng.uniform(-2.0, 2.0),
+            rng.uniform(-1.0, 1.0),
+            rng.uniform(-2.0, 2.0),
+            rng.uniform(-1.0, 1.0),
             t,
         )
         .unwrap();
@@ -144,10 +132,10 @@ fn cubic_derivatives_match_finite_differences() {
 
 #[test]
 fn quintic_derivatives_match_finite_differences() {
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     for _ in 0..50 {
-        let v: [f64; 6] = core::array::from_fn(|_| rng.range(-2.0, 2.0));
-        let t = rng.range(0.5, 10.0);
+        let v: [f64; 6] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
+        let t = rng.uniform(0.5, 10.0);
         let q = Quintic::new(v[0], v[1], v[2], v[3], v[4], v[5], t).unwrap();
         check_derivatives(
             |x| {
@@ -164,10 +152,10 @@ fn quintic_derivatives_match_finite_differences() {
 
 #[test]
 fn quintic_max_abs_acceleration_is_the_sampled_maximum() {
-    let mut rng = Rng(99);
+    let mut rng = Rng::new(99);
     for _ in 0..50 {
-        let v: [f64; 6] = core::array::from_fn(|_| rng.range(-2.0, 2.0));
-        let t = rng.range(0.5, 5.0);
+        let v: [f64; 6] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
+        let t = rng.uniform(0.5, 5.0);
         let q = Quintic::new(v[0], v[1], v[2], v[3], v[4], v[5], t).unwrap();
         let sampled =
             (0..=20000).map(|i| q.acceleration(t * i as f64 / 20000.0).abs()).fold(0.0, f64::max);

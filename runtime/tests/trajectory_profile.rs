@@ -1,21 +1,10 @@
 //! Speed profiles: boundary conditions, continuity, finite differences, peak
 //! values, feasibility limits and their errors.
 
+mod support;
+
 use robodyn::trajectory::{Profile, ProfileKind, ProfileSpec, Quintic, TrajectoryError};
-
-struct Rng(u64);
-
-impl Rng {
-    fn next_f64(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next_f64()
-    }
-}
+use support::Rng;
 
 /// The scenario: |Pf - Pi| = 1 m in 7.29 s at 0.27 m/s peak.
 fn scenario() -> Profile {
@@ -68,11 +57,11 @@ fn every_profile_starts_and_ends_at_rest() {
 
 #[test]
 fn two_segment_quintic_hits_the_split_conditions_continuously() {
-    let mut rng = Rng(3);
+    let mut rng = Rng::new(3);
     for _ in 0..100 {
-        let l = rng.range(0.1, 3.0);
-        let t = rng.range(0.5, 10.0);
-        let v = rng.range(5.0 / 3.0, 2.5) * l / t;
+        let l = rng.uniform(0.1, 3.0);
+        let t = rng.uniform(0.5, 10.0);
+        let v = rng.uniform(5.0 / 3.0, 2.5) * l / t;
         let p = Profile::two_segment_quintic(l, t, v).unwrap();
         let tc = 0.5 * t;
         let mid = p.sample(tc);
@@ -86,7 +75,7 @@ fn two_segment_quintic_hits_the_split_conditions_continuously() {
         assert!((a.s_dot - b.s_dot).abs() <= 1e-11 * l / t);
         assert!((a.s_ddot - b.s_ddot).abs() <= 1e-9 * l / (t * t), "{a:?} {b:?}");
         // mirror symmetry: s(t) + s(T - t) = L, s'(t) = s'(T - t), s''(t) = -s''(T - t)
-        let x = rng.range(0.0, tc);
+        let x = rng.uniform(0.0, tc);
         let (e, f) = (p.sample(x), p.sample(t - x));
         assert!((e.s + f.s - l).abs() <= 1e-12);
         assert!((e.s_dot - f.s_dot).abs() <= 1e-12);
@@ -170,7 +159,7 @@ fn triangular_and_trapezoid_peaks() {
 
 #[test]
 fn profile_derivatives_match_finite_differences() {
-    let mut rng = Rng(11);
+    let mut rng = Rng::new(11);
     for p in all_profiles() {
         let t = p.duration();
         let h = 1e-4 * t;
@@ -184,7 +173,7 @@ fn profile_derivatives_match_finite_differences() {
         };
         let mut n = 0;
         while n < 200 {
-            let x = rng.range(2.0 * h, t - 2.0 * h);
+            let x = rng.uniform(2.0 * h, t - 2.0 * h);
             if switches.iter().any(|s| (x - s).abs() < 3.0 * h) {
                 continue;
             }

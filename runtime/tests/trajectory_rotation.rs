@@ -1,57 +1,19 @@
 //! Axis-angle extraction and Rodrigues' formula, including the angles where
 //! the paper's formula divides by zero (0 and pi) and their neighbourhoods.
 
-use nalgebra::{Matrix3, Quaternion, Rotation3, Unit, UnitQuaternion, Vector3};
+mod support;
+
+use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 use robodyn::trajectory::{axis_angle, rodrigues, skew};
 use std::f64::consts::PI;
-
-struct Rng(u64);
-
-impl Rng {
-    fn next_f64(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next_f64()
-    }
-    fn unit(&mut self) -> Unit<Vector3<f64>> {
-        loop {
-            let v =
-                Vector3::new(self.range(-1.0, 1.0), self.range(-1.0, 1.0), self.range(-1.0, 1.0));
-            if v.norm() > 0.1 && v.norm() < 1.0 {
-                return Unit::new_normalize(v);
-            }
-        }
-    }
-    fn rotation(&mut self) -> Rotation3<f64> {
-        let q = Quaternion::new(
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-        );
-        UnitQuaternion::from_quaternion(q).to_rotation_matrix()
-    }
-}
-
-fn max_abs(m: &Matrix3<f64>) -> f64 {
-    m.iter().fold(0.0, |a: f64, x| a.max(x.abs()))
-}
-
-fn orthonormality_error(r: &Rotation3<f64>) -> f64 {
-    let m = r.matrix();
-    max_abs(&(m.transpose() * m - Matrix3::identity())).max((m.determinant() - 1.0).abs())
-}
+use support::{max_abs, orthonormality_error, Rng};
 
 #[test]
 fn rodrigues_matches_nalgebra_and_is_orthonormal() {
-    let mut rng = Rng(5);
+    let mut rng = Rng::new(5);
     for _ in 0..500 {
-        let k = rng.unit();
-        let a = rng.range(-7.0, 7.0);
+        let k = rng.unit_vector();
+        let a = rng.uniform(-7.0, 7.0);
         let r = rodrigues(&k, a);
         let n = Rotation3::from_axis_angle(&k, a);
         assert!(max_abs(&(r.matrix() - n.matrix())) <= 1e-14);
@@ -76,14 +38,14 @@ fn check_round_trip(q: &Rotation3<f64>, tol: f64) {
 
 #[test]
 fn axis_angle_round_trips_random_rotations() {
-    let mut rng = Rng(17);
+    let mut rng = Rng::new(17);
     for _ in 0..2000 {
         check_round_trip(&rng.rotation(), 1e-14);
     }
     // recovers axis and angle (angles in (0, pi))
     for _ in 0..500 {
-        let k = rng.unit();
-        let a = rng.range(1e-6, PI - 1e-6);
+        let k = rng.unit_vector();
+        let a = rng.uniform(1e-6, PI - 1e-6);
         let (k2, a2) = axis_angle(Rotation3::from_axis_angle(&k, a).matrix());
         assert!((a2 - a).abs() <= 1e-14, "{a} -> {a2}");
         assert!((k2.into_inner() - k.into_inner()).norm() <= 1e-8, "{k:?} -> {k2:?} at {a}");
@@ -92,7 +54,7 @@ fn axis_angle_round_trips_random_rotations() {
 
 #[test]
 fn axis_angle_at_and_near_zero_and_pi() {
-    let mut rng = Rng(23);
+    let mut rng = Rng::new(23);
     // no rotation: angle 0 exactly, some unit axis
     let (k, a) = axis_angle(&Matrix3::identity());
     assert_eq!(a, 0.0);
@@ -123,7 +85,7 @@ fn axis_angle_at_and_near_zero_and_pi() {
     // would be 1e-8 off here
     for d in [1e-12, 1e-9, 1e-7, 1e-5] {
         for _ in 0..50 {
-            let k = rng.unit();
+            let k = rng.unit_vector();
             for a in [PI - d, d] {
                 let q = Rotation3::from_axis_angle(&k, a);
                 let (k2, a2) = axis_angle(q.matrix());

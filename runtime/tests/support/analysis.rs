@@ -1,12 +1,12 @@
-//! Test robots with inertial data and helpers shared by the `analysis_*`
-//! tests (included with `#[path]`; also built as its own small test crate).
-#![allow(dead_code)]
+//! The analysis tests' robots: D-H tables with inertial data, and `Arm`s
+//! (kinematics and the generic dynamics) built from them.
 
+use super::Rng;
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use robodyn::body::{build_bodies, gravity_in_base, BodyModel, RigidTransform};
 use robodyn::kinematics::{Kinematics, SphericalWristIk};
 use robodyn::model::{Convention, Friction, Inertia, Joint, JointType, Link, Motor, Payload, Pose};
-use robodyn::nalgebra::{Isometry3, Rotation3, SVector, Translation3, UnitQuaternion, Vector3};
+use robodyn::nalgebra::{Isometry3, Matrix3, Rotation3, SVector, Vector3};
 use robodyn::NewtonEuler;
 
 pub fn inertia(xx: f64, yy: f64, zz: f64) -> Inertia {
@@ -257,42 +257,13 @@ pub fn elbow_down_start(ik: &SphericalWristIk, pose: &Isometry3<f64>) -> SVector
     panic!("no elbow-down solution among {solutions:?}");
 }
 
-/// SplitMix64: deterministic, no dependency.
-pub struct Rng(u64);
-
 impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Rng(seed)
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[lo, hi)`.
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        let unit = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * unit
-    }
-
-    pub fn vector<const N: usize>(&mut self, lo: f64, hi: f64) -> SVector<f64, N> {
-        SVector::<f64, N>::from_fn(|_, _| self.uniform(lo, hi))
-    }
-
-    pub fn angles<const N: usize>(&mut self) -> SVector<f64, N> {
-        self.vector(-PI, PI)
-    }
-
     /// A physically valid payload: positive mass, a box's principal inertia
     /// rotated arbitrarily (so with products of inertia), an offset com.
     pub fn payload(&mut self) -> Payload {
         let mass = self.uniform(0.5, 10.0);
         let (a, b, c) = (self.uniform(0.02, 0.2), self.uniform(0.02, 0.2), self.uniform(0.02, 0.2));
-        let principal = robodyn::nalgebra::Matrix3::from_diagonal(&Vector3::new(
+        let principal = Matrix3::from_diagonal(&Vector3::new(
             mass * (b * b + c * c) / 12.0,
             mass * (a * a + c * c) / 12.0,
             mass * (a * a + b * b) / 12.0,
@@ -316,21 +287,4 @@ impl Rng {
             },
         }
     }
-}
-
-/// A pose from a position and roll-pitch-yaw.
-pub fn pose(xyz: [f64; 3], rpy: [f64; 3]) -> Isometry3<f64> {
-    Isometry3::from_parts(
-        Translation3::from(Vector3::from(xyz)),
-        UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]),
-    )
-}
-
-#[test]
-fn the_test_robots_have_their_masses() {
-    let total = |joints: &[Joint; 6]| joints.iter().map(|j| j.link.mass).sum::<f64>();
-    assert!((total(&seed_joints()) - 15.6).abs() < 1e-3, "the paper's 15.6 kg");
-    assert!((total(&puma_joints()) - 23.45).abs() < 1e-9);
-    let arm = seed_scenario_arm();
-    assert!((arm.kinematics.base().translation.vector.z - 0.532).abs() < 1e-15);
 }
