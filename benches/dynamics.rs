@@ -107,6 +107,16 @@ fn bench_trig(c: &mut Criterion) {
     run("robodyn_sin_cos", robodyn::__private::sin_cos);
     run("libm_sincos", libm_sincos);
     run("std_sin_cos", f64::sin_cos);
+    // The batched call a 6-joint function makes: the trigonometric floor of
+    // the generated inverse dynamics (5 angles and a padding lane on the PUMA).
+    group.bench_function("robodyn_sin_cos_n6", |b| {
+        let mut next = 0usize;
+        b.iter(|| {
+            let x: [f64; 6] = core::array::from_fn(|i| angles[(next + i) % POOL]);
+            next = next.wrapping_add(6);
+            robodyn::__private::sin_cos_n(black_box(x))
+        })
+    });
     group.finish();
 }
 
@@ -194,7 +204,7 @@ fn summary(since: SystemTime) {
             robots.insert(name.into(), functions.into());
         }
     }
-    for id in ["robodyn_sin_cos", "libm_sincos", "std_sin_cos"] {
+    for id in ["robodyn_sin_cos", "libm_sincos", "std_sin_cos", "robodyn_sin_cos_n6"] {
         if let Some(ns) = median_ns(&dir, &format!("trig/{id}"), since) {
             table.push_str(&format!("trig        {id:<19} {ns:>12.2} ns per call\n"));
             robots.entry("trig").or_insert_with(|| serde_json::json!({}))[id] = ns.into();
