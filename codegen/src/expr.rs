@@ -123,7 +123,7 @@ impl Graph {
     }
 
     /// `(k, x)` with `id = k * x` for a constant `k` (`(1, id)` if no constant factor).
-    fn scaled_parts(&self, id: NodeId) -> (f64, NodeId) {
+    pub(crate) fn scaled_parts(&self, id: NodeId) -> (f64, NodeId) {
         match self.node(id) {
             Node::Mul(a, b) => match (self.constant_value(a), self.constant_value(b)) {
                 (Some(k), None) => (k, b),

@@ -11,7 +11,9 @@
 //! 3. simplify ([`expr`]): done while the graph is built — constants folded,
 //!    zeros and ones eliminated, like terms collected, `cos² + sin² = 1`,
 //!    one `sin_cos` per joint angle, shared
-//!    subexpressions by hash-consing;
+//!    subexpressions by hash-consing; then, on the finished trace
+//!    ([`linear`]), single-use sums flattened into linear combinations whose
+//!    like terms, common factors and rotation identities are collected;
 //! 4. emit ([`emit`], [`generate`]): flat, `no_std`, allocation-free Rust
 //!    for `inverse_dynamics`, `mass_matrix`, `coriolis`, `gravity` and
 //!    `friction`, implementing `robodyn::Dynamics<N>`.
@@ -22,6 +24,7 @@
 
 pub mod emit;
 pub mod expr;
+pub mod linear;
 pub mod stats;
 pub mod trace;
 

@@ -84,5 +84,7 @@ pub fn trace_function(bodies: &[BodyModel], gravity: [f64; 3], function: Functio
         rnea::rnea(bodies, &q, terms, &mut work, &mut tau);
         tau.into_iter().map(|s| s.0).collect()
     });
+    // Sums collected across the whole trace, now that use counts are known.
+    let (graph, outputs) = crate::linear::optimize(graph, outputs);
     Traced { graph, outputs }
 }
