@@ -4,13 +4,18 @@
 //! Craig's form) in the body frames of [`crate::body`], with each body's
 //! inertia taken about its frame origin (first moment `h = m c`, rotational
 //! inertia `I_o`) so that the centre-of-mass acceleration never has to be
-//! formed (Featherstone, *Rigid Body Dynamics Algorithms*, §5.3):
+//! formed (Featherstone, *Rigid Body Dynamics Algorithms*, §5.3), and with
+//! the customised Newton–Euler's matrix `U` (Khalil & Kleinfinger, "Minimum
+//! operations and minimum parameters of the dynamic models of tree structure
+//! robots", IEEE J. Robotics and Automation 3(6), 1987; Khalil & Dombre,
+//! *Modeling, Identification and Control of Robots*, ch. 9):
 //!
 //! ```text
 //! outward  w_i   = R^T w_p + qd_i z                                  (revolute)
 //!          wd_i  = R^T wd_p + (R^T w_p) x (qd_i z) + qdd_i z
-//!          a_i   = R^T (a_p + wd_p x o_i + w_p x (w_p x o_i))        (+ 2 w_i x qd_i z + qdd_i z, prismatic)
-//!          f_i   = m a_i + wd_i x h + w_i x (w_i x h)
+//!          U_i   = [wd_i]x + [w_i]x [w_i]x
+//!          a_i   = R^T (a_p + U_p o_i)                               (+ 2 w_i x qd_i z + qdd_i z, prismatic)
+//!          f_i   = m a_i + U_i h
 //!          n_i   = I_o wd_i + w_i x (I_o w_i) + h x a_i
 //! inward   f_i  += R_c f_c,   n_i += R_c n_c + o_c x (R_c f_c)
 //!          tau_i = n_i . z  (revolute)   f_i . z  (prismatic)   + J_motor qdd_i
@@ -20,6 +25,23 @@
 //! -g` (gravity entered as a base acceleration) and `c` the child body.
 //! Friction is not here: `sign(qd)` is not a ring operation, and it is the
 //! same one line in every implementation.
+//!
+//! `U p = wd x p + w x (w x p)` is the acceleration, relative to the origin,
+//! of a point `p` fixed in the body. Its nine entries are built once per body
+//! from `wd` and the six products `w_a w_b` (six multiplications, nine
+//! additions) and then serve both `U_i h` and the next origin's `U_i o_c`,
+//! a sharing that hash-consing cannot find in two separate pairs of nested
+//! cross products. The gyroscopic moment is written in the same products,
+//!
+//! ```text
+//! (w x I w)_x = (I_zz - I_yy) w_y w_z + I_xz w_x w_y - I_xy w_x w_z + I_yz (w_y² - w_z²)
+//! ```
+//!
+//! and cyclically, three multiplications for a diagonal `I_o` where `I_o w`
+//! and a cross product take nine. The origin `o_i` is constant (and sparse)
+//! for a revolute joint, so `U_p o_i` needs only the columns of `U` it hits.
+//! The first body's parent is the base, at rest (`w_p = wd_p = 0`, `U_p = 0`):
+//! its step leaves those terms out, which only the generic solver notices.
 
 use crate::body::{BodyModel, JointMotion};
 use crate::vec3::{Sym3, Vec3};
@@ -135,6 +157,103 @@ fn plane_congruence<S: Scalar>(c: S, s: S, uu: S, vv: S, uv: S, uw: S, vw: S) ->
     )
 }
 
+/// `U = [wd]x + [w]x [w]x` of one body (Khalil & Kleinfinger 1987; Khalil &
+/// Dombre ch. 9, see the module documentation): the acceleration of a point
+/// `p` fixed in the body, relative to the body origin, is
+/// `wd x p + w x (w x p) = U p`. Formed once per body from the six
+/// products `w_a w_b`, it serves both the first-moment force `U h` and the
+/// acceleration `U o` of the next origin, and the same products give the
+/// gyroscopic moment ([`Spin::gyroscopic`]).
+#[derive(Clone, Copy, Debug)]
+struct Spin<S> {
+    /// `w_x^2, w_y^2, w_z^2`
+    squares: Vec3<S>,
+    /// `w_x w_y, w_x w_z, w_y w_z`
+    xy: S,
+    xz: S,
+    yz: S,
+    /// minus the diagonal of `U`: `(w_y^2 + w_z^2, w_x^2 + w_z^2, w_x^2 + w_y^2)`
+    diagonal: Vec3<S>,
+    /// `U[0][1], U[0][2], U[1][0], U[1][2], U[2][0], U[2][1]`
+    u01: S,
+    u02: S,
+    u10: S,
+    u12: S,
+    u20: S,
+    u21: S,
+}
+
+impl<S: Scalar> Spin<S> {
+    /// All zeros: the base's, never read.
+    #[inline(always)]
+    fn zero() -> Self {
+        let z = S::zero();
+        Spin {
+            squares: Vec3::zero(),
+            xy: z,
+            xz: z,
+            yz: z,
+            diagonal: Vec3::zero(),
+            u01: z,
+            u02: z,
+            u10: z,
+            u12: z,
+            u20: z,
+            u21: z,
+        }
+    }
+
+    /// `U` of a body with angular velocity `w` and acceleration `wd`.
+    #[inline(always)]
+    fn new(w: Vec3<S>, wd: Vec3<S>) -> Self {
+        let squares = Vec3::new(w.x * w.x, w.y * w.y, w.z * w.z);
+        let (xy, xz, yz) = (w.x * w.y, w.x * w.z, w.y * w.z);
+        Spin {
+            squares,
+            xy,
+            xz,
+            yz,
+            diagonal: Vec3::new(
+                squares.y + squares.z,
+                squares.x + squares.z,
+                squares.x + squares.y,
+            ),
+            u01: xy - wd.z,
+            u02: xz + wd.y,
+            u10: xy + wd.z,
+            u12: yz - wd.x,
+            u20: xz - wd.y,
+            u21: yz + wd.x,
+        }
+    }
+
+    /// `U p = wd x p + w x (w x p)`.
+    #[inline(always)]
+    fn apply(&self, p: Vec3<S>) -> Vec3<S> {
+        Vec3::new(
+            self.u01 * p.y + self.u02 * p.z - self.diagonal.x * p.x,
+            self.u10 * p.x + self.u12 * p.z - self.diagonal.y * p.y,
+            self.u20 * p.x + self.u21 * p.y - self.diagonal.z * p.z,
+        )
+    }
+
+    /// `w x (I w)` for `I = [xx, yy, zz, xy, xz, yz]`, written in the
+    /// products `w_a w_b`: with `I` diagonal, three multiplications.
+    #[inline(always)]
+    fn gyroscopic(&self, inertia: &[f64; 6]) -> Vec3<S> {
+        let [ixy, ixz, iyz] = [inertia[3], inertia[4], inertia[5]].map(S::constant);
+        let [dx, dy, dz] =
+            [inertia[2] - inertia[1], inertia[0] - inertia[2], inertia[1] - inertia[0]]
+                .map(S::constant);
+        let sq = self.squares;
+        Vec3::new(
+            dx * self.yz + (ixz * self.xy - ixy * self.xz) + iyz * (sq.y - sq.z),
+            dy * self.xz + (ixy * self.yz - iyz * self.xy) + ixz * (sq.z - sq.x),
+            dz * self.xy + (iyz * self.xz - ixz * self.yz) + ixy * (sq.x - sq.y),
+        )
+    }
+}
+
 /// Per-body scratch space for [`rnea`]; the caller provides one per joint so
 /// that the algorithm never allocates (an array on the stack for
 /// [`NewtonEuler`](crate::NewtonEuler), a `Vec` for the code generator).
@@ -208,8 +327,6 @@ fn newton_euler<S: Scalar, const VELOCITY: bool, const ACCELERATION: bool>(
     work: &mut [RneaWork<S>],
     tau: &mut [S],
 ) {
-    // `wd` is identically zero at rest: no velocity and no acceleration.
-    let moving = VELOCITY || ACCELERATION;
     let mut n = bodies.len().min(q.len()).min(work.len()).min(tau.len());
     if VELOCITY {
         n = n.min(qd.len());
@@ -231,64 +348,23 @@ fn newton_euler<S: Scalar, const VELOCITY: bool, const ACCELERATION: bool>(
     let qdd_values = qdd.iter().copied().chain(core::iter::repeat(zero));
 
     // Outward: velocities and accelerations, then each body's own wrench.
-    let mut omega = Vec3::<S>::zero();
-    let mut omega_dot = Vec3::<S>::zero();
-    let mut accel = match gravity {
-        Some(g) => Vec3::constant([-g[0], -g[1], -g[2]]),
-        None => Vec3::zero(),
+    // The first body's parent is the base, which does not move: its step
+    // is a copy of the others with the parent's velocity terms left out.
+    let mut motion = Motion {
+        omega: Vec3::zero(),
+        omega_dot: Vec3::zero(),
+        spin: Spin::zero(),
+        accel: match gravity {
+            Some(g) => Vec3::constant([-g[0], -g[1], -g[2]]),
+            None => Vec3::zero(),
+        },
     };
-    for ((((body, &qi), state), qd), qdd) in
-        bodies.iter().zip(q).zip(work.iter_mut()).zip(qd_values).zip(qdd_values)
-    {
-        let step = Step::new(body, qi);
-        let o = step.origin;
-        // Linear acceleration of this origin, still in parent axes.
-        let mut accel_parent = accel;
-        if moving {
-            accel_parent = accel_parent + omega_dot.cross(o);
-        }
-        if VELOCITY {
-            accel_parent = accel_parent + omega.cross(omega.cross(o));
-        }
-        let omega_in = if VELOCITY { step.to_body(omega) } else { omega };
-        let omega_dot_in = if moving { step.to_body(omega_dot) } else { omega_dot };
-        accel = step.to_body(accel_parent);
-        if body.is_prismatic() {
-            omega = omega_in;
-            omega_dot = omega_dot_in;
-            // 2 w x (qd z) + qdd z
-            if VELOCITY {
-                let two_qd = qd + qd;
-                accel = accel + Vec3::new(omega.y * two_qd, -(omega.x * two_qd), zero);
-            }
-            if ACCELERATION {
-                accel.z = accel.z + qdd;
-            }
-        } else {
-            if VELOCITY {
-                omega = Vec3::new(omega_in.x, omega_in.y, omega_in.z + qd);
-                omega_dot = Vec3::new(
-                    omega_dot_in.x + omega_in.y * qd,
-                    omega_dot_in.y - omega_in.x * qd,
-                    omega_dot_in.z,
-                );
-            } else {
-                omega_dot = omega_dot_in;
-            }
-            if ACCELERATION {
-                omega_dot.z = omega_dot.z + qdd;
-            }
-        }
-        let h = Vec3::constant(body.first_moment);
-        let inertia = Sym3::constant(body.inertia);
-        let m = S::constant(body.mass);
-        let mut force = if moving { accel.scale(m) + omega_dot.cross(h) } else { accel.scale(m) };
-        let mut moment = if moving { inertia * omega_dot + h.cross(accel) } else { h.cross(accel) };
-        if VELOCITY {
-            force = force + omega.cross(omega.cross(h));
-            moment = moment + omega.cross(inertia * omega);
-        }
-        *state = RneaWork { step, force, moment };
+    let mut outward = bodies.iter().zip(q).zip(work.iter_mut()).zip(qd_values).zip(qdd_values);
+    if let Some(((((body, &qi), state), qd), qdd)) = outward.next() {
+        *state = outward_step::<S, VELOCITY, ACCELERATION, true>(body, qi, qd, qdd, &mut motion);
+    }
+    for ((((body, &qi), state), qd), qdd) in outward {
+        *state = outward_step::<S, VELOCITY, ACCELERATION, false>(body, qi, qd, qdd, &mut motion);
     }
 
     // Inward: accumulate the wrenches of the outer bodies and project on the
@@ -309,6 +385,96 @@ fn newton_euler<S: Scalar, const VELOCITY: bool, const ACCELERATION: bool>(
         *tau_i = joint_torque::<S, ACCELERATION>(body, force, moment, qdd.get(i));
         step = state.step;
     }
+}
+
+/// The motion carried from a body to its child: angular velocity and
+/// acceleration, `U`, and the linear acceleration of the origin, all in the
+/// body's axes.
+#[derive(Clone, Copy, Debug)]
+struct Motion<S> {
+    omega: Vec3<S>,
+    omega_dot: Vec3<S>,
+    spin: Spin<S>,
+    accel: Vec3<S>,
+}
+
+/// One body of the outward recursion: its motion from its parent's (updated
+/// in place) and its own wrench. `FROM_BASE`: the parent is the base, at rest
+/// (`w = wd = 0`, `U = 0`), so those terms are not formed.
+#[inline(always)]
+fn outward_step<
+    S: Scalar,
+    const VELOCITY: bool,
+    const ACCELERATION: bool,
+    const FROM_BASE: bool,
+>(
+    body: &BodyModel,
+    qi: S,
+    qd: S,
+    qdd: S,
+    motion: &mut Motion<S>,
+) -> RneaWork<S> {
+    // `wd` is identically zero at rest: no velocity and no acceleration.
+    let moving = VELOCITY || ACCELERATION;
+    let zero = S::zero();
+    let step = Step::new(body, qi);
+    let o = step.origin;
+    let Motion { omega, omega_dot, spin, accel } = *motion;
+    // Linear acceleration of this origin, still in parent axes.
+    let mut accel_parent = accel;
+    if VELOCITY && !FROM_BASE {
+        accel_parent = accel_parent + spin.apply(o);
+    } else if moving && !FROM_BASE {
+        accel_parent = accel_parent + omega_dot.cross(o);
+    }
+    let omega_in = if VELOCITY && !FROM_BASE { step.to_body(omega) } else { omega };
+    let omega_dot_in = if moving && !FROM_BASE { step.to_body(omega_dot) } else { omega_dot };
+    let mut accel = step.to_body(accel_parent);
+    let (mut omega, mut omega_dot) = (omega_in, omega_dot_in);
+    if body.is_prismatic() {
+        // 2 w x (qd z) + qdd z
+        if VELOCITY && !FROM_BASE {
+            let two_qd = qd + qd;
+            accel = accel + Vec3::new(omega.y * two_qd, -(omega.x * two_qd), zero);
+        }
+        if ACCELERATION {
+            accel.z = accel.z + qdd;
+        }
+    } else {
+        if VELOCITY && FROM_BASE {
+            omega.z = qd;
+        } else if VELOCITY {
+            omega = Vec3::new(omega_in.x, omega_in.y, omega_in.z + qd);
+            omega_dot = Vec3::new(
+                omega_dot_in.x + omega_in.y * qd,
+                omega_dot_in.y - omega_in.x * qd,
+                omega_dot_in.z,
+            );
+        }
+        if ACCELERATION && FROM_BASE {
+            omega_dot.z = qdd;
+        } else if ACCELERATION {
+            omega_dot.z = omega_dot.z + qdd;
+        }
+    }
+    let h = Vec3::constant(body.first_moment);
+    let inertia = Sym3::constant(body.inertia);
+    let m = S::constant(body.mass);
+    let mut force = accel.scale(m);
+    let mut moment = h.cross(accel);
+    if moving {
+        moment = inertia * omega_dot + moment;
+    }
+    let mut spin = spin;
+    if VELOCITY {
+        spin = Spin::new(omega, omega_dot);
+        force = force + spin.apply(h);
+        moment = moment + spin.gyroscopic(&body.inertia);
+    } else if moving {
+        force = force + omega_dot.cross(h);
+    }
+    *motion = Motion { omega, omega_dot, spin, accel };
+    RneaWork { step, force, moment }
 }
 
 /// The projection of a body's total wrench on its joint axis, plus the
