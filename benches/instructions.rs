@@ -141,6 +141,21 @@ fn sin_cos(f: fn(f64) -> (f64, f64), angles: &'static [f64; CALLS]) {
     }
 }
 
-library_benchmark_group!(name = trig; benchmarks = sin_cos);
+// The batched call a 6-joint generated function makes (all its angles at
+// once): the trigonometric floor under the generated inverse dynamics.
+fn joint_angles() -> &'static [[f64; 6]; CALLS] {
+    let states = common::states::<6>(6);
+    Box::leak(Box::new(std::array::from_fn(|i| std::array::from_fn(|j| states[i].q[j]))))
+}
+
+#[library_benchmark]
+#[bench::robodyn(joint_angles())]
+fn sin_cos_n6(angles: &'static [[f64; 6]; CALLS]) {
+    for &x in angles {
+        black_box(robodyn::__private::sin_cos_n(black_box(x)));
+    }
+}
+
+library_benchmark_group!(name = trig; benchmarks = sin_cos, sin_cos_n6);
 
 main!(library_benchmark_groups = seed_arm, puma560, panda_mdh, chain12, trig);

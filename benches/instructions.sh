@@ -25,5 +25,7 @@ awk -v calls="$calls" '
     }
   }' "$log"
 grep -A1 "^instructions::trig::sin_cos" "$log" | awk -v calls="$calls" '
-  /^instructions::/ { split($2, id, ":") } /Instructions:/ { split($2, v, "|"); printf "sin_cos (%s) %.1f instructions per call, including an indirect call\n", id[1], v[1] / calls }'
+  /^instructions::/ { split($1, p, "::"); split($2, id, ":") }
+  /Instructions:/ { split($2, v, "|"); printf "%s (%s) %.1f instructions per call%s\n", p[3], id[1], v[1] / calls,
+                    p[3] == "sin_cos" ? ", including an indirect call" : " (six angles, inlined)" }'
 rm -f "$log"
