@@ -55,7 +55,7 @@ pub fn emit_body(graph: &Graph, outputs: &[NodeId]) -> EmittedBody {
         if !reachable[id] {
             continue;
         }
-        for operand in operands(nodes[id]) {
+        for operand in nodes[id].operands() {
             reachable[operand as usize] = true;
             uses[operand as usize] += 1;
         }
@@ -189,15 +189,6 @@ fn inputs_only(graph: &Graph, id: NodeId) -> bool {
 
 fn graph_find(graph: &Graph, node: Node, reachable: &[bool]) -> bool {
     graph.nodes().iter().enumerate().any(|(id, n)| *n == node && reachable[id])
-}
-
-fn operands(node: Node) -> impl Iterator<Item = NodeId> {
-    let (a, b) = match node {
-        Node::Constant(_) | Node::Variable(..) => (None, None),
-        Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => (Some(a), Some(b)),
-        Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => (Some(a), None),
-    };
-    a.into_iter().chain(b)
 }
 
 /// `f64` literal that reads back to exactly `value`.

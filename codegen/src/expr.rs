@@ -55,6 +55,18 @@ pub enum Node {
     Cos(NodeId),
 }
 
+impl Node {
+    /// The nodes this one reads, in order.
+    pub fn operands(self) -> impl Iterator<Item = NodeId> {
+        let (a, b) = match self {
+            Node::Constant(_) | Node::Variable(..) => (None, None),
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => (Some(a), Some(b)),
+            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => (Some(a), None),
+        };
+        a.into_iter().chain(b)
+    }
+}
+
 /// A hash-consed expression graph.
 #[derive(Clone, Debug, Default)]
 pub struct Graph {

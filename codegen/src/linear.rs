@@ -51,15 +51,6 @@ pub fn cost(graph: &Graph, outputs: &[NodeId]) -> usize {
         .count()
 }
 
-fn operands(node: Node) -> impl Iterator<Item = NodeId> {
-    let (a, b) = match node {
-        Node::Constant(_) | Node::Variable(..) => (None, None),
-        Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => (Some(a), Some(b)),
-        Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => (Some(a), None),
-    };
-    a.into_iter().chain(b)
-}
-
 /// Which nodes the outputs need, how often each is used, and by whom.
 struct Usage {
     reachable: Vec<bool>,
@@ -81,7 +72,7 @@ impl Usage {
             if !usage.reachable[id] {
                 continue;
             }
-            for operand in operands(graph.nodes()[id]) {
+            for operand in graph.nodes()[id].operands() {
                 usage.reachable[operand as usize] = true;
                 usage.uses[operand as usize] += 1;
                 usage.user[operand as usize] = id as NodeId;

@@ -7,8 +7,11 @@
 //! than subtracted afterwards (a graph would keep both and cancel nothing):
 //! `V` traces `qdd = 0` without gravity. `G` uses the composite-first-moment
 //! regrouping of [`robodyn_core::gravity`] (exact, and far cheaper than
-//! tracing Newton–Euler with `qd = qdd = 0`). `G` itself uses the composite-first-moment regrouping of
-//! [`robodyn_core::gravity`], which is exact and cheaper.
+//! tracing Newton–Euler with `qd = qdd = 0`).
+//!
+//! Every function is traced on the robot's base parameters
+//! ([`robodyn_core::base_parameters`]) and its finished graph goes through
+//! [`crate::linear`].
 
 use crate::expr::{trace, Graph, Input, NodeId, Sym};
 use robodyn_core::base_parameters;
