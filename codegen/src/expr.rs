@@ -453,6 +453,8 @@ impl Neg for Sym {
 }
 
 impl Scalar for Sym {
+    const FOLDS_CONSTANTS: bool = true;
+
     fn constant(value: f64) -> Sym {
         Sym(with_graph(|g| g.constant(value)))
     }

@@ -67,14 +67,19 @@ pub fn mass_matrix<S: Scalar>(
     else {
         return;
     };
-    for ((body, &qi), state) in bodies.iter().zip(q).zip(work.iter_mut()) {
+    for (body, state) in bodies.iter().zip(work.iter_mut()) {
         *state = CrbaWork {
-            step: Step::new(body, qi),
+            step: Step::zeroed(),
             mass: S::constant(body.mass),
             first_moment: Vec3::constant(body.first_moment),
             inertia: Sym3::constant(body.inertia),
         };
     }
+    Step::each(bodies, q, |i, step| {
+        if let Some(state) = work.get_mut(i) {
+            state.step = step;
+        }
+    });
 
     // Fold each body into its parent, tip first.
     let mut inward = work.iter_mut().rev();

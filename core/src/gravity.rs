@@ -53,12 +53,23 @@ pub fn gravity_torques<S: Scalar>(
     tau: &mut [S],
 ) {
     let mut accel = Vec3::<S>::constant([-gravity[0], -gravity[1], -gravity[2]]);
-    for ((body, &qi), state) in bodies.iter().zip(q).zip(work.iter_mut()) {
-        let step = Step::new(body, qi);
-        accel = step.to_body(accel);
-        *state = GravityWork { step: Some(step), accel };
+    let n = bodies.len().min(q.len()).min(work.len());
+    let (Some(bodies), Some(q), Some(work)) = (bodies.get(..n), q.get(..n), work.get_mut(..n))
+    else {
+        return;
+    };
+    Step::each(bodies, q, |i, step| {
+        if let Some(state) = work.get_mut(i) {
+            state.step = Some(step);
+        }
+    });
+    for state in work.iter_mut() {
+        if let Some(step) = state.step {
+            accel = step.to_body(accel);
+        }
+        state.accel = accel;
     }
-    let count = bodies.len().min(q.len()).min(work.len()).min(tau.len());
+    let count = n.min(tau.len());
     // The composite of the bodies outboard of the current one, in the
     // current body's parent... carried as (mass, first moment in this frame).
     let mut outboard_mass = 0.0;

@@ -38,7 +38,9 @@
 //! ```
 //!
 //! and cyclically, three multiplications for a diagonal `I_o` where `I_o w`
-//! and a cross product take nine. The origin `o_i` is constant (and sparse)
+//! and a cross product take nine. That is the symbolic scalar's form (it
+//! folds the zero entries, [`Scalar::FOLDS_CONSTANTS`]); on `f64`, where
+//! nothing folds, `w x (I_o w)` itself is fewer instructions. The origin `o_i` is constant (and sparse)
 //! for a revolute joint, so `U_p o_i` needs only the columns of `U` it hits.
 //! The first body's parent is the base, at rest (`w_p = wd_p = 0`, `U_p = 0`):
 //! its step leaves those terms out, which only the generic solver notices.
@@ -69,27 +71,91 @@ impl<S: Scalar> Step<S> {
     /// The step of `body` at joint position `q` (one `sin_cos` per revolute joint).
     #[inline(always)]
     pub fn new(body: &BodyModel, q: S) -> Self {
+        match Self::angle(body, q) {
+            Some(theta) => {
+                let (sin_theta, cos_theta) = theta.sin_cos();
+                Self::revolute(body, sin_theta, cos_theta)
+            }
+            None => Self::prismatic(body, q),
+        }
+    }
+
+    /// `theta = q + offset` of a revolute joint; `None` for a prismatic one.
+    #[inline(always)]
+    fn angle(body: &BodyModel, q: S) -> Option<S> {
+        match body.motion {
+            JointMotion::Revolute { offset, .. } => {
+                Some(if offset == 0.0 { q } else { q + S::constant(offset) })
+            }
+            JointMotion::Prismatic { .. } => None,
+        }
+    }
+
+    /// The step of a revolute `body` from the sine and cosine of its angle.
+    #[inline(always)]
+    fn revolute(body: &BodyModel, sin_theta: S, cos_theta: S) -> Self {
+        let d = match body.motion {
+            JointMotion::Revolute { d, .. } => d,
+            JointMotion::Prismatic { .. } => 0.0,
+        };
+        // o = Rx(alpha) (a, 0, d) = (a, -sin(alpha) d, cos(alpha) d)
+        let origin = Vec3::constant([body.a, -body.sin_alpha * d, body.cos_alpha * d]);
+        Step {
+            cos_alpha: S::constant(body.cos_alpha),
+            sin_alpha: S::constant(body.sin_alpha),
+            cos_theta,
+            sin_theta,
+            origin,
+        }
+    }
+
+    /// The step of a prismatic `body` at joint position `q`.
+    #[inline(always)]
+    fn prismatic(body: &BodyModel, q: S) -> Self {
+        let (cos_theta, sin_theta, offset) = match body.motion {
+            JointMotion::Prismatic { cos_theta, sin_theta, offset } => {
+                (cos_theta, sin_theta, offset)
+            }
+            JointMotion::Revolute { .. } => (1.0, 0.0, 0.0),
+        };
         let cos_alpha = S::constant(body.cos_alpha);
         let sin_alpha = S::constant(body.sin_alpha);
-        match body.motion {
-            JointMotion::Revolute { d, offset } => {
-                let theta = if offset == 0.0 { q } else { q + S::constant(offset) };
-                let (sin_theta, cos_theta) = theta.sin_cos();
-                // o = Rx(alpha) (a, 0, d) = (a, -sin(alpha) d, cos(alpha) d)
-                let origin = Vec3::constant([body.a, -body.sin_alpha * d, body.cos_alpha * d]);
-                Step { cos_alpha, sin_alpha, cos_theta, sin_theta, origin }
-            }
-            JointMotion::Prismatic { cos_theta, sin_theta, offset } => {
-                let d = if offset == 0.0 { q } else { q + S::constant(offset) };
-                let origin = Vec3::new(S::constant(body.a), -(sin_alpha * d), cos_alpha * d);
-                Step {
-                    cos_alpha,
-                    sin_alpha,
-                    cos_theta: S::constant(cos_theta),
-                    sin_theta: S::constant(sin_theta),
-                    origin,
+        let d = if offset == 0.0 { q } else { q + S::constant(offset) };
+        let origin = Vec3::new(S::constant(body.a), -(sin_alpha * d), cos_alpha * d);
+        Step {
+            cos_alpha,
+            sin_alpha,
+            cos_theta: S::constant(cos_theta),
+            sin_theta: S::constant(sin_theta),
+            origin,
+        }
+    }
+
+    /// The steps of all `bodies` at `q`, each handed to `set(index, step)`,
+    /// with the sines and cosines of the revolute joints taken two at a time
+    /// ([`Scalar::sin_cos_pair`]: on `f64` both angles share one SIMD
+    /// register, about 40 % fewer instructions than two calls; a symbolic
+    /// scalar makes the same two calls as [`Step::new`]).
+    #[inline(always)]
+    pub fn each(bodies: &[BodyModel], q: &[S], mut set: impl FnMut(usize, Step<S>)) {
+        let mut waiting: Option<(usize, &BodyModel, S)> = None;
+        for (i, (body, &qi)) in bodies.iter().zip(q).enumerate() {
+            let Some(theta) = Self::angle(body, qi) else {
+                set(i, Self::prismatic(body, qi));
+                continue;
+            };
+            match waiting.take() {
+                Some((j, first, first_theta)) => {
+                    let [(s_j, c_j), (s_i, c_i)] = S::sin_cos_pair(first_theta, theta);
+                    set(j, Self::revolute(first, s_j, c_j));
+                    set(i, Self::revolute(body, s_i, c_i));
                 }
+                None => waiting = Some((i, body, theta)),
             }
+        }
+        if let Some((j, body, theta)) = waiting {
+            let (s, c) = theta.sin_cos();
+            set(j, Self::revolute(body, s, c));
         }
     }
 
@@ -359,12 +425,24 @@ fn newton_euler<S: Scalar, const VELOCITY: bool, const ACCELERATION: bool>(
             None => Vec3::zero(),
         },
     };
-    let mut outward = bodies.iter().zip(q).zip(work.iter_mut()).zip(qd_values).zip(qdd_values);
-    if let Some(((((body, &qi), state), qd), qdd)) = outward.next() {
-        *state = outward_step::<S, VELOCITY, ACCELERATION, true>(body, qi, qd, qdd, &mut motion);
+    Step::each(bodies, q, |i, step| {
+        if let Some(state) = work.get_mut(i) {
+            state.step = step;
+        }
+    });
+    let mut outward = bodies.iter().zip(work.iter_mut()).zip(qd_values).zip(qdd_values);
+    if let Some((((body, state), qd), qdd)) = outward.next() {
+        *state =
+            outward_step::<S, VELOCITY, ACCELERATION, true>(body, state.step, qd, qdd, &mut motion);
     }
-    for ((((body, &qi), state), qd), qdd) in outward {
-        *state = outward_step::<S, VELOCITY, ACCELERATION, false>(body, qi, qd, qdd, &mut motion);
+    for (((body, state), qd), qdd) in outward {
+        *state = outward_step::<S, VELOCITY, ACCELERATION, false>(
+            body,
+            state.step,
+            qd,
+            qdd,
+            &mut motion,
+        );
     }
 
     // Inward: accumulate the wrenches of the outer bodies and project on the
@@ -409,7 +487,7 @@ fn outward_step<
     const FROM_BASE: bool,
 >(
     body: &BodyModel,
-    qi: S,
+    step: Step<S>,
     qd: S,
     qdd: S,
     motion: &mut Motion<S>,
@@ -417,7 +495,6 @@ fn outward_step<
     // `wd` is identically zero at rest: no velocity and no acceleration.
     let moving = VELOCITY || ACCELERATION;
     let zero = S::zero();
-    let step = Step::new(body, qi);
     let o = step.origin;
     let Motion { omega, omega_dot, spin, accel } = *motion;
     // Linear acceleration of this origin, still in parent axes.
@@ -469,7 +546,16 @@ fn outward_step<
     if VELOCITY {
         spin = Spin::new(omega, omega_dot);
         force = force + spin.apply(h);
-        moment = moment + spin.gyroscopic(&body.inertia);
+        // The products form folds to three multiplications for a diagonal
+        // inertia; on f64, where nothing folds, `I w` and a cross product
+        // are fewer instructions (3386 against 3474 per PUMA inverse
+        // dynamics, callgrind).
+        moment = moment
+            + if S::FOLDS_CONSTANTS {
+                spin.gyroscopic(&body.inertia)
+            } else {
+                omega.cross(inertia * omega)
+            };
     } else if moving {
         force = force + omega_dot.cross(h);
     }

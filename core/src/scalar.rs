@@ -18,6 +18,21 @@ pub trait Scalar:
     /// `(sin self, cos self)`. Called once per revolute joint angle.
     fn sin_cos(self) -> (Self, Self);
 
+    /// `[(sin a, cos a), (sin b, cos b)]`: two joints' angles at once, for a
+    /// scalar that can do them together (two SIMD lanes for `f64`).
+    #[inline(always)]
+    fn sin_cos_pair(a: Self, b: Self) -> [(Self, Self); 2] {
+        [a.sin_cos(), b.sin_cos()]
+    }
+
+    /// Whether products with a constant zero and one cost nothing, as for a
+    /// symbolic scalar that folds them. Where two groupings of the same
+    /// arithmetic exist, the algorithms pick the one that is cheaper on
+    /// sparse constants when this is true and the one that is cheaper on
+    /// dense numbers (and vectorises better) when it is false; the results
+    /// agree to rounding, and the tests compare the two.
+    const FOLDS_CONSTANTS: bool = false;
+
     /// The additive identity.
     #[inline(always)]
     fn zero() -> Self {
@@ -42,6 +57,14 @@ impl Scalar for f64 {
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         crate::trig::sin_cos(self)
+    }
+
+    /// [`crate::trig::sin_cos_n`] of the two, bit-identical to two
+    /// [`crate::trig::sin_cos`] calls.
+    #[inline(always)]
+    fn sin_cos_pair(a: Self, b: Self) -> [(Self, Self); 2] {
+        let ([sin_a, sin_b], [cos_a, cos_b]) = crate::trig::sin_cos_n([a, b]);
+        [(sin_a, cos_a), (sin_b, cos_b)]
     }
 
     #[inline(always)]
