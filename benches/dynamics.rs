@@ -107,14 +107,17 @@ fn bench_trig(c: &mut Criterion) {
     run("robodyn_sin_cos", robodyn::__private::sin_cos);
     run("libm_sincos", libm_sincos);
     run("std_sin_cos", f64::sin_cos);
-    // The batched call a 6-joint function makes: the trigonometric floor of
-    // the generated inverse dynamics (5 angles and a padding lane on the PUMA).
+    // The batched call a 6-joint function makes, exactly as the generated
+    // PUMA 560 inverse dynamics makes it (its five angles and a padding lane,
+    // read from a state of the pool): the trigonometric floor under it.
+    let states = pool::<6>(6);
     group.bench_function("robodyn_sin_cos_n6", |b| {
         let mut next = 0usize;
         b.iter(|| {
-            let x: [f64; 6] = core::array::from_fn(|i| angles[(next + i) % POOL]);
-            next = next.wrapping_add(6);
-            robodyn::__private::sin_cos_n(black_box(x))
+            let q = black_box(&states[next % POOL].q);
+            next = next.wrapping_add(1);
+            let [[_q0, q1, q2, q3, q4, q5]] = q.data.0;
+            robodyn::__private::sin_cos_n([q1, q2, q3, q4, q5, 0.0])
         })
     });
     group.finish();
