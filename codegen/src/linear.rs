@@ -492,7 +492,11 @@ impl Rebuild<'_> {
             // A negative piece left over pairs with a positive one next time.
             pieces = next;
         }
-        pieces[0]
+        // Callers never pass an empty list; an empty sum is zero all the same.
+        match pieces.first() {
+            Some(&piece) => piece,
+            None => (false, self.new.constant(0.0)),
+        }
     }
 
     /// In `form`, the terms of the products `f (.. + d g X ..)` and
