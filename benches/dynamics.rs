@@ -19,7 +19,7 @@ use criterion::{BenchmarkId, Criterion};
 use robodyn::{Dynamics, NewtonEuler};
 use std::hint::black_box;
 use std::path::PathBuf;
-use std::time::{Duration, SystemTime};
+use std::time::{Duration, Instant, SystemTime};
 
 /// The benchmarked functions, in table order.
 const FUNCTIONS: [&str; 4] = ["inverse_dynamics", "mass_matrix", "coriolis", "gravity"];
@@ -135,20 +135,180 @@ fn main() {
         .sample_size(40)
         .configure_from_args();
 
+    // `cargo test --benches` runs each benchmark once, without `--bench`, and
+    // measures nothing: no paired ratios and no table then.
+    let measuring = std::env::args().any(|a| a == "--bench");
+    let mut paired = Paired::new();
     macro_rules! robot {
         ($name:literal, $type:ident, $n:literal) => {{
             let generic = common::generic::<$n>($name);
-            bench_robot(&mut c, $name, &$type, &generic, &pool::<$n>($n));
+            let pool = pool::<$n>($n);
+            bench_robot(&mut c, $name, &$type, &generic, &pool);
+            if measuring {
+                paired.robot($name, &$type, &generic, &pool, started);
+            }
         }};
     }
     for_each_robot!(robot);
     bench_trig(&mut c);
     c.final_summary();
 
-    // `cargo test --benches` runs each benchmark once, without `--bench`, and
-    // measures nothing: no table then.
-    if std::env::args().any(|a| a == "--bench") {
-        summary(started);
+    if measuring {
+        summary(started, &paired);
+    }
+}
+
+/// Generic/generated time ratios measured in interleaved bursts.
+///
+/// Criterion measures each benchmark for about a second, one after the
+/// other. On a virtual machine whose cores share their physical cores with
+/// other tenants (as this one's do: a one-add-per-cycle loop runs at
+/// 1.2-2.5 GHz from one second to the next), the generated and the generic
+/// benchmark of a pair can run at different clock rates, and the ratio of
+/// their medians then mixes speed with luck. Here the two functions run in
+/// alternating bursts of `BURST` calls (about 10-100 µs each) on the same
+/// states, and each pair of bursts gives one ratio; the median of `PAIRS`
+/// such ratios is what the table's "paired" column reports. The "fast"
+/// columns are each side's 10th-percentile ns per call over its bursts: the
+/// speed when the core is not shared, which a median over seconds of a
+/// mostly shared core does not show.
+struct Paired {
+    results: std::collections::BTreeMap<String, PairedResult>,
+}
+
+#[derive(Clone, Copy)]
+struct PairedResult {
+    ratio: f64,
+    generated_fast_ns: f64,
+    generic_fast_ns: f64,
+}
+
+impl Paired {
+    const BURST: usize = 128;
+    const PAIRS: usize = 2_000;
+
+    fn new() -> Self {
+        Self { results: Default::default() }
+    }
+
+    /// Measures each function of one robot that criterion measured in this
+    /// run (so a filter such as `-- puma560` or `-- gravity` applies here too).
+    fn robot<const N: usize, G: Dynamics<N>>(
+        &mut self,
+        name: &str,
+        generated: &G,
+        generic: &NewtonEuler<N>,
+        pool: &[State<N>; POOL],
+        since: SystemTime,
+    ) {
+        let dir = criterion_dir();
+        let measured = |function: &str| {
+            ["generated", "generic"]
+                .iter()
+                .all(|side| median_ns(&dir, &format!("{name}/{function}/{side}"), since).is_some())
+        };
+        let mut record = |function: &str, result: PairedResult| {
+            self.results.insert(format!("{name}/{function}"), result);
+        };
+        if measured("inverse_dynamics") {
+            record(
+                "inverse_dynamics",
+                Self::ratio(
+                    pool,
+                    |s| {
+                        generated.inverse_dynamics(
+                            black_box(&s.q),
+                            black_box(&s.qd),
+                            black_box(&s.qdd),
+                        )
+                    },
+                    |s| {
+                        generic.inverse_dynamics(
+                            black_box(&s.q),
+                            black_box(&s.qd),
+                            black_box(&s.qdd),
+                        )
+                    },
+                ),
+            );
+        }
+        if measured("mass_matrix") {
+            record(
+                "mass_matrix",
+                Self::ratio(
+                    pool,
+                    |s| generated.mass_matrix(black_box(&s.q)),
+                    |s| generic.mass_matrix(black_box(&s.q)),
+                ),
+            );
+        }
+        if measured("coriolis") {
+            record(
+                "coriolis",
+                Self::ratio(
+                    pool,
+                    |s| generated.coriolis(black_box(&s.q), black_box(&s.qd)),
+                    |s| generic.coriolis(black_box(&s.q), black_box(&s.qd)),
+                ),
+            );
+        }
+        if measured("gravity") {
+            record(
+                "gravity",
+                Self::ratio(
+                    pool,
+                    |s| generated.gravity(black_box(&s.q)),
+                    |s| generic.gravity(black_box(&s.q)),
+                ),
+            );
+        }
+    }
+
+    /// The median over `PAIRS` burst pairs of generic time / generated time.
+    /// The order within a pair alternates, so neither side always runs on
+    /// caches the other warmed.
+    fn ratio<const N: usize, R>(
+        pool: &[State<N>; POOL],
+        generated: impl Fn(&State<N>) -> R,
+        generic: impl Fn(&State<N>) -> R,
+    ) -> PairedResult {
+        let burst = |f: &dyn Fn(&State<N>) -> R, start: usize| {
+            let began = Instant::now();
+            for i in start..start + Self::BURST {
+                black_box(f(&pool[i % POOL]));
+            }
+            began.elapsed().as_secs_f64()
+        };
+        let mut ratios = Vec::with_capacity(Self::PAIRS);
+        let mut generated_times = Vec::with_capacity(Self::PAIRS);
+        let mut generic_times = Vec::with_capacity(Self::PAIRS);
+        for pair in 0..Self::PAIRS {
+            let start = pair * Self::BURST;
+            let (generated_s, generic_s) = if pair % 2 == 0 {
+                let a = burst(&generated, start);
+                (a, burst(&generic, start))
+            } else {
+                let b = burst(&generic, start);
+                (burst(&generated, start), b)
+            };
+            ratios.push(generic_s / generated_s);
+            generated_times.push(generated_s);
+            generic_times.push(generic_s);
+        }
+        let quantile = |values: &mut Vec<f64>, at: f64| {
+            values.sort_by(f64::total_cmp);
+            values[((values.len() - 1) as f64 * at) as usize]
+        };
+        let per_call_ns = 1e9 / Self::BURST as f64;
+        PairedResult {
+            ratio: quantile(&mut ratios, 0.5),
+            generated_fast_ns: quantile(&mut generated_times, 0.1) * per_call_ns,
+            generic_fast_ns: quantile(&mut generic_times, 0.1) * per_call_ns,
+        }
+    }
+
+    fn get(&self, name: &str, function: &str) -> Option<PairedResult> {
+        self.results.get(&format!("{name}/{function}")).copied()
     }
 }
 
@@ -177,7 +337,7 @@ fn median_ns(dir: &std::path::Path, id: &str, since: SystemTime) -> Option<f64> 
     json["median"]["point_estimate"].as_f64()
 }
 
-fn summary(since: SystemTime) {
+fn summary(since: SystemTime, paired: &Paired) {
     let dir = criterion_dir();
     let mut table = String::new();
     let mut robots = serde_json::Map::new();
@@ -190,17 +350,32 @@ fn summary(since: SystemTime) {
             let (Some(generated), Some(generic)) = (generated, generic) else { continue };
             if !header {
                 table.push_str(
-                    "robot       function            generated ns   generic ns   generic/generated\n",
+                    "robot       function            generated ns   generic ns   generic/generated   \
+                     paired   fast generated   fast generic\n",
                 );
                 header = true;
             }
+            let paired = paired.get(name, function);
+            let paired_text = match paired {
+                Some(p) => format!(
+                    "{:>7.2}x {:>16.1} {:>14.1}",
+                    p.ratio, p.generated_fast_ns, p.generic_fast_ns
+                ),
+                None => "-".into(),
+            };
             table.push_str(&format!(
-                "{name:<11} {function:<19} {generated:>12.1} {generic:>12.1} {:>16.2}x\n",
+                "{name:<11} {function:<19} {generated:>12.1} {generic:>12.1} {:>18.2}x {paired_text}\n",
                 generic / generated
             ));
             functions.insert(
                 function.into(),
-                serde_json::json!({ "generated_ns": generated, "generic_ns": generic }),
+                serde_json::json!({
+                    "generated_ns": generated,
+                    "generic_ns": generic,
+                    "paired_ratio": paired.map(|p| p.ratio),
+                    "fast_generated_ns": paired.map(|p| p.generated_fast_ns),
+                    "fast_generic_ns": paired.map(|p| p.generic_fast_ns),
+                }),
             );
         }
         if !functions.is_empty() {
@@ -216,7 +391,10 @@ fn summary(since: SystemTime) {
     if table.is_empty() {
         return;
     }
-    println!("\nmedian ns per call (same run, same states)\n{table}");
+    println!(
+        "\nmedian ns per call (same run, same states); paired: generic/generated from \
+         interleaved bursts; fast: 10th percentile of the bursts' ns per call\n{table}"
+    );
     let path = dir.join("robodyn-summary.json");
     let json = serde_json::to_string_pretty(&serde_json::Value::Object(robots)).unwrap_or_default();
     if std::fs::create_dir_all(&dir).and_then(|()| std::fs::write(&path, json)).is_ok() {
