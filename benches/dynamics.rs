@@ -8,8 +8,9 @@
 //! ```
 //!
 //! Each benchmark is `ROBOT/FUNCTION/{generated,generic}`. After the run a
-//! table of median ns per call and the generated/generic ratio is printed and
-//! written to `TARGET/criterion/robodyn-summary.json` (read by
+//! table of median ns per call, the generic/generated ratio of the medians
+//! and the paired ratio (see [`Paired`]) is printed, with the clock the run
+//! got (see [`effective_clock_ghz`]), and written to `TARGET/criterion/robodyn-summary.json` (read by
 //! `benches/pinocchio/run.sh`).
 
 mod common;
@@ -129,6 +130,7 @@ fn libm_sincos(x: f64) -> (f64, f64) {
 
 fn main() {
     let started = SystemTime::now();
+    let clock_before = effective_clock_ghz();
     let mut c = Criterion::default()
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_millis(1200))
@@ -155,6 +157,37 @@ fn main() {
 
     if measuring {
         summary(started, &paired);
+        if let (Some(before), Some(after)) = (clock_before, effective_clock_ghz()) {
+            println!(
+                "effective clock (one dependent add per cycle): {before:.2} GHz before the \
+                 benchmarks, {after:.2} GHz after"
+            );
+        }
+    }
+}
+
+/// The rate at which this thread retires a chain of dependent integer adds,
+/// one per cycle on every x86-64 core: the clock it actually gets. On a
+/// quiet core this is the nominal clock (2.45 GHz on this machine's EPYC);
+/// when the physical core's other hyperthread is busy (another tenant of the
+/// host), it drops to about half, and every ns figure of the run with it.
+fn effective_clock_ghz() -> Option<f64> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        const ADDS: u64 = 100_000_000;
+        let mut x = 0u64;
+        let began = Instant::now();
+        for _ in 0..ADDS {
+            // SAFETY: one register add, no memory, no stack, no flags read.
+            unsafe { std::arch::asm!("add {0}, 1", inout(reg) x, options(nomem, nostack)) };
+        }
+        let seconds = began.elapsed().as_secs_f64();
+        black_box(x);
+        Some(ADDS as f64 / seconds / 1e9)
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        None
     }
 }
 
@@ -168,19 +201,9 @@ fn main() {
 /// their medians then mixes speed with luck. Here the two functions run in
 /// alternating bursts of `BURST` calls (about 10-100 µs each) on the same
 /// states, and each pair of bursts gives one ratio; the median of `PAIRS`
-/// such ratios is what the table's "paired" column reports. The "fast"
-/// columns are each side's 10th-percentile ns per call over its bursts: the
-/// speed when the core is not shared, which a median over seconds of a
-/// mostly shared core does not show.
+/// such ratios is what the table's "paired" column reports.
 struct Paired {
-    results: std::collections::BTreeMap<String, PairedResult>,
-}
-
-#[derive(Clone, Copy)]
-struct PairedResult {
-    ratio: f64,
-    generated_fast_ns: f64,
-    generic_fast_ns: f64,
+    ratios: std::collections::BTreeMap<String, f64>,
 }
 
 impl Paired {
@@ -188,7 +211,7 @@ impl Paired {
     const PAIRS: usize = 2_000;
 
     fn new() -> Self {
-        Self { results: Default::default() }
+        Self { ratios: Default::default() }
     }
 
     /// Measures each function of one robot that criterion measured in this
@@ -207,8 +230,8 @@ impl Paired {
                 .iter()
                 .all(|side| median_ns(&dir, &format!("{name}/{function}/{side}"), since).is_some())
         };
-        let mut record = |function: &str, result: PairedResult| {
-            self.results.insert(format!("{name}/{function}"), result);
+        let mut record = |function: &str, ratio: f64| {
+            self.ratios.insert(format!("{name}/{function}"), ratio);
         };
         if measured("inverse_dynamics") {
             record(
@@ -271,7 +294,7 @@ impl Paired {
         pool: &[State<N>; POOL],
         generated: impl Fn(&State<N>) -> R,
         generic: impl Fn(&State<N>) -> R,
-    ) -> PairedResult {
+    ) -> f64 {
         let burst = |f: &dyn Fn(&State<N>) -> R, start: usize| {
             let began = Instant::now();
             for i in start..start + Self::BURST {
@@ -280,8 +303,6 @@ impl Paired {
             began.elapsed().as_secs_f64()
         };
         let mut ratios = Vec::with_capacity(Self::PAIRS);
-        let mut generated_times = Vec::with_capacity(Self::PAIRS);
-        let mut generic_times = Vec::with_capacity(Self::PAIRS);
         for pair in 0..Self::PAIRS {
             let start = pair * Self::BURST;
             let (generated_s, generic_s) = if pair % 2 == 0 {
@@ -292,23 +313,13 @@ impl Paired {
                 (burst(&generated, start), b)
             };
             ratios.push(generic_s / generated_s);
-            generated_times.push(generated_s);
-            generic_times.push(generic_s);
         }
-        let quantile = |values: &mut Vec<f64>, at: f64| {
-            values.sort_by(f64::total_cmp);
-            values[((values.len() - 1) as f64 * at) as usize]
-        };
-        let per_call_ns = 1e9 / Self::BURST as f64;
-        PairedResult {
-            ratio: quantile(&mut ratios, 0.5),
-            generated_fast_ns: quantile(&mut generated_times, 0.1) * per_call_ns,
-            generic_fast_ns: quantile(&mut generic_times, 0.1) * per_call_ns,
-        }
+        ratios.sort_by(f64::total_cmp);
+        ratios[ratios.len() / 2]
     }
 
-    fn get(&self, name: &str, function: &str) -> Option<PairedResult> {
-        self.results.get(&format!("{name}/{function}")).copied()
+    fn get(&self, name: &str, function: &str) -> Option<f64> {
+        self.ratios.get(&format!("{name}/{function}")).copied()
     }
 }
 
@@ -351,20 +362,14 @@ fn summary(since: SystemTime, paired: &Paired) {
             if !header {
                 table.push_str(
                     "robot       function            generated ns   generic ns   generic/generated   \
-                     paired   fast generated   fast generic\n",
+                     paired\n",
                 );
                 header = true;
             }
             let paired = paired.get(name, function);
-            let paired_text = match paired {
-                Some(p) => format!(
-                    "{:>7.2}x {:>16.1} {:>14.1}",
-                    p.ratio, p.generated_fast_ns, p.generic_fast_ns
-                ),
-                None => "-".into(),
-            };
+            let paired_text = paired.map(|r| format!("{r:.2}x")).unwrap_or_else(|| "-".into());
             table.push_str(&format!(
-                "{name:<11} {function:<19} {generated:>12.1} {generic:>12.1} {:>18.2}x {paired_text}\n",
+                "{name:<11} {function:<19} {generated:>12.1} {generic:>12.1} {:>18.2}x {paired_text:>8}\n",
                 generic / generated
             ));
             functions.insert(
@@ -372,9 +377,7 @@ fn summary(since: SystemTime, paired: &Paired) {
                 serde_json::json!({
                     "generated_ns": generated,
                     "generic_ns": generic,
-                    "paired_ratio": paired.map(|p| p.ratio),
-                    "fast_generated_ns": paired.map(|p| p.generated_fast_ns),
-                    "fast_generic_ns": paired.map(|p| p.generic_fast_ns),
+                    "paired_ratio": paired,
                 }),
             );
         }
@@ -393,7 +396,7 @@ fn summary(since: SystemTime, paired: &Paired) {
     }
     println!(
         "\nmedian ns per call (same run, same states); paired: generic/generated from \
-         interleaved bursts; fast: 10th percentile of the bursts' ns per call\n{table}"
+         interleaved bursts\n{table}"
     );
     let path = dir.join("robodyn-summary.json");
     let json = serde_json::to_string_pretty(&serde_json::Value::Object(robots)).unwrap_or_default();
