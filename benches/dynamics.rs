@@ -3,15 +3,15 @@
 //! file, the same pool of 16,384 random states and in the same run.
 //!
 //! ```text
-//! cargo bench --bench dynamics                 # everything, about two minutes
+//! cargo bench --bench dynamics                 # everything, about three minutes
 //! cargo bench --bench dynamics -- puma560      # one robot
 //! ```
 //!
 //! Each benchmark is `ROBOT/FUNCTION/{generated,generic}`. After the run a
 //! table of median ns per call, the generic/generated ratio of the medians
-//! and the paired ratio (see [`Paired`]) is printed, with the clock the run
-//! got (see [`effective_clock_ghz`]), and written to `TARGET/criterion/robodyn-summary.json` (read by
-//! `benches/pinocchio/run.sh`).
+//! and the paired ratio (see [`Paired`]) is printed with the clock the run
+//! got (see [`effective_clock_ghz`]), and written to
+//! `TARGET/criterion/robodyn-summary.json` (read by `benches/pinocchio/run.sh`).
 
 mod common;
 
