@@ -230,61 +230,33 @@ impl Paired {
                 .iter()
                 .all(|side| median_ns(&dir, &format!("{name}/{function}/{side}"), since).is_some())
         };
-        let mut record = |function: &str, ratio: f64| {
-            self.ratios.insert(format!("{name}/{function}"), ratio);
-        };
-        if measured("inverse_dynamics") {
-            record(
-                "inverse_dynamics",
-                Self::ratio(
-                    pool,
-                    |s| {
-                        generated.inverse_dynamics(
-                            black_box(&s.q),
-                            black_box(&s.qd),
-                            black_box(&s.qdd),
-                        )
-                    },
-                    |s| {
-                        generic.inverse_dynamics(
-                            black_box(&s.q),
-                            black_box(&s.qd),
-                            black_box(&s.qdd),
-                        )
-                    },
-                ),
-            );
+        // `$call` once per side, with `$d` the generated code, then the solver.
+        macro_rules! pair {
+            ($function:literal, |$d:ident, $s:ident| $call:expr) => {
+                if measured($function) {
+                    let ratio = Self::ratio(
+                        pool,
+                        |$s| {
+                            let $d = generated;
+                            $call
+                        },
+                        |$s| {
+                            let $d = generic;
+                            $call
+                        },
+                    );
+                    self.ratios.insert(format!("{name}/{}", $function), ratio);
+                }
+            };
         }
-        if measured("mass_matrix") {
-            record(
-                "mass_matrix",
-                Self::ratio(
-                    pool,
-                    |s| generated.mass_matrix(black_box(&s.q)),
-                    |s| generic.mass_matrix(black_box(&s.q)),
-                ),
-            );
-        }
-        if measured("coriolis") {
-            record(
-                "coriolis",
-                Self::ratio(
-                    pool,
-                    |s| generated.coriolis(black_box(&s.q), black_box(&s.qd)),
-                    |s| generic.coriolis(black_box(&s.q), black_box(&s.qd)),
-                ),
-            );
-        }
-        if measured("gravity") {
-            record(
-                "gravity",
-                Self::ratio(
-                    pool,
-                    |s| generated.gravity(black_box(&s.q)),
-                    |s| generic.gravity(black_box(&s.q)),
-                ),
-            );
-        }
+        pair!("inverse_dynamics", |d, s| d.inverse_dynamics(
+            black_box(&s.q),
+            black_box(&s.qd),
+            black_box(&s.qdd)
+        ));
+        pair!("mass_matrix", |d, s| d.mass_matrix(black_box(&s.q)));
+        pair!("coriolis", |d, s| d.coriolis(black_box(&s.q), black_box(&s.qd)));
+        pair!("gravity", |d, s| d.gravity(black_box(&s.q)));
     }
 
     /// The median over `PAIRS` burst pairs of generic time / generated time.
