@@ -16,7 +16,7 @@
 mod common;
 
 use common::{states, Chain12, PandaMdh, Puma560, SeedArm, State, POOL};
-use criterion::{BenchmarkId, Criterion};
+use criterion::{Bencher, BenchmarkId, Criterion};
 use robodyn::{Dynamics, NewtonEuler};
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -25,59 +25,63 @@ use std::time::{Duration, Instant, SystemTime};
 /// The benchmarked functions, in table order.
 const FUNCTIONS: [&str; 4] = ["inverse_dynamics", "mass_matrix", "coriolis", "gravity"];
 
-/// One robot's benchmarks: each function, generated then generic.
+/// One robot's benchmarks: each function, generated then generic, under
+/// criterion; then, when `paired` is given, their paired ratio (see
+/// [`Paired`]).
 fn bench_robot<const N: usize, G: Dynamics<N>>(
     c: &mut Criterion,
     name: &str,
     generated: &G,
     generic: &NewtonEuler<N>,
     pool: &[State<N>; POOL],
+    mut paired: Option<&mut Paired>,
 ) {
     let mut group = c.benchmark_group(name);
-    // Walks the pool: one state per call, never the same twice in a row.
-    macro_rules! cycle {
-        ($b:expr, |$s:ident| $call:expr) => {{
-            let mut next = 0usize;
-            $b.iter(|| {
-                let $s = &pool[next % POOL];
-                next = next.wrapping_add(1);
+    // `$call` on each side, with `$d` the generated code, then the solver.
+    macro_rules! function {
+        ($function:literal, |$d:ident, $s:ident| $call:expr) => {{
+            let on_generated = |$s: &State<N>| {
+                let $d = generated;
                 $call
-            })
+            };
+            let on_generic = |$s: &State<N>| {
+                let $d = generic;
+                $call
+            };
+            group.bench_function(BenchmarkId::new($function, "generated"), |b| {
+                cycle(b, pool, &on_generated)
+            });
+            group.bench_function(BenchmarkId::new($function, "generic"), |b| {
+                cycle(b, pool, &on_generic)
+            });
+            if let Some(paired) = paired.as_deref_mut() {
+                paired.measure(name, $function, pool, &on_generated, &on_generic);
+            }
         }};
     }
-    group.bench_function(BenchmarkId::new("inverse_dynamics", "generated"), |b| {
-        cycle!(b, |s| generated.inverse_dynamics(
-            black_box(&s.q),
-            black_box(&s.qd),
-            black_box(&s.qdd)
-        ))
-    });
-    group.bench_function(BenchmarkId::new("inverse_dynamics", "generic"), |b| {
-        cycle!(b, |s| generic.inverse_dynamics(
-            black_box(&s.q),
-            black_box(&s.qd),
-            black_box(&s.qdd)
-        ))
-    });
-    group.bench_function(BenchmarkId::new("mass_matrix", "generated"), |b| {
-        cycle!(b, |s| generated.mass_matrix(black_box(&s.q)))
-    });
-    group.bench_function(BenchmarkId::new("mass_matrix", "generic"), |b| {
-        cycle!(b, |s| generic.mass_matrix(black_box(&s.q)))
-    });
-    group.bench_function(BenchmarkId::new("coriolis", "generated"), |b| {
-        cycle!(b, |s| generated.coriolis(black_box(&s.q), black_box(&s.qd)))
-    });
-    group.bench_function(BenchmarkId::new("coriolis", "generic"), |b| {
-        cycle!(b, |s| generic.coriolis(black_box(&s.q), black_box(&s.qd)))
-    });
-    group.bench_function(BenchmarkId::new("gravity", "generated"), |b| {
-        cycle!(b, |s| generated.gravity(black_box(&s.q)))
-    });
-    group.bench_function(BenchmarkId::new("gravity", "generic"), |b| {
-        cycle!(b, |s| generic.gravity(black_box(&s.q)))
-    });
+    function!("inverse_dynamics", |d, s| d.inverse_dynamics(
+        black_box(&s.q),
+        black_box(&s.qd),
+        black_box(&s.qdd)
+    ));
+    function!("mass_matrix", |d, s| d.mass_matrix(black_box(&s.q)));
+    function!("coriolis", |d, s| d.coriolis(black_box(&s.q), black_box(&s.qd)));
+    function!("gravity", |d, s| d.gravity(black_box(&s.q)));
     group.finish();
+}
+
+/// Walks the pool: one state per call, never the same twice in a row.
+fn cycle<const N: usize, R>(
+    b: &mut Bencher,
+    pool: &[State<N>; POOL],
+    call: &impl Fn(&State<N>) -> R,
+) {
+    let mut next = 0usize;
+    b.iter(|| {
+        let state = &pool[next % POOL];
+        next = next.wrapping_add(1);
+        call(state)
+    })
 }
 
 fn pool<const N: usize>(seed: u64) -> Box<[State<N>; POOL]> {
@@ -140,15 +144,12 @@ fn main() {
     // `cargo test --benches` runs each benchmark once, without `--bench`, and
     // measures nothing: no paired ratios and no table then.
     let measuring = std::env::args().any(|a| a == "--bench");
-    let mut paired = Paired::new();
+    let mut paired = Paired::new(started);
     macro_rules! robot {
         ($name:literal, $type:ident, $n:literal) => {{
             let generic = common::generic::<$n>($name);
-            let pool = pool::<$n>($n);
-            bench_robot(&mut c, $name, &$type, &generic, &pool);
-            if measuring {
-                paired.robot($name, &$type, &generic, &pool, started);
-            }
+            let paired = if measuring { Some(&mut paired) } else { None };
+            bench_robot(&mut c, $name, &$type, &generic, &pool::<$n>($n), paired);
         }};
     }
     for_each_robot!(robot);
@@ -196,13 +197,17 @@ fn effective_clock_ghz() -> Option<f64> {
 /// Criterion measures each benchmark for about a second, one after the
 /// other. On a virtual machine whose cores share their physical cores with
 /// other tenants (as this one's do: a one-add-per-cycle loop runs at
-/// 1.2-2.5 GHz from one second to the next), the generated and the generic
+/// 1.1-2.7 GHz from one second to the next), the generated and the generic
 /// benchmark of a pair can run at different clock rates, and the ratio of
 /// their medians then mixes speed with luck. Here the two functions run in
 /// alternating bursts of `BURST` calls (about 10-100 µs each) on the same
 /// states, and each pair of bursts gives one ratio; the median of `PAIRS`
 /// such ratios is what the table's "paired" column reports.
 struct Paired {
+    /// When this run started: criterion's estimates written since then are
+    /// this run's.
+    since: SystemTime,
+    /// `ROBOT/FUNCTION` -> median generic/generated.
     ratios: std::collections::BTreeMap<String, f64>,
 }
 
@@ -210,84 +215,57 @@ impl Paired {
     const BURST: usize = 128;
     const PAIRS: usize = 2_000;
 
-    fn new() -> Self {
-        Self { ratios: Default::default() }
+    fn new(since: SystemTime) -> Self {
+        Self { since, ratios: Default::default() }
     }
 
-    /// Measures each function of one robot that criterion measured in this
-    /// run (so a filter such as `-- puma560` or `-- gravity` applies here too).
-    fn robot<const N: usize, G: Dynamics<N>>(
+    /// The median over `PAIRS` burst pairs of generic time / generated time,
+    /// if criterion measured both sides in this run (so a filter such as
+    /// `-- puma560` or `-- gravity` applies here too). The order within a
+    /// pair alternates, so neither side always runs on caches the other
+    /// warmed.
+    fn measure<const N: usize, R>(
         &mut self,
         name: &str,
-        generated: &G,
-        generic: &NewtonEuler<N>,
+        function: &str,
         pool: &[State<N>; POOL],
-        since: SystemTime,
+        generated: &impl Fn(&State<N>) -> R,
+        generic: &impl Fn(&State<N>) -> R,
     ) {
         let dir = criterion_dir();
-        let measured = |function: &str| {
-            ["generated", "generic"]
-                .iter()
-                .all(|side| median_ns(&dir, &format!("{name}/{function}/{side}"), since).is_some())
-        };
-        // `$call` once per side, with `$d` the generated code, then the solver.
-        macro_rules! pair {
-            ($function:literal, |$d:ident, $s:ident| $call:expr) => {
-                if measured($function) {
-                    let ratio = Self::ratio(
-                        pool,
-                        |$s| {
-                            let $d = generated;
-                            $call
-                        },
-                        |$s| {
-                            let $d = generic;
-                            $call
-                        },
-                    );
-                    self.ratios.insert(format!("{name}/{}", $function), ratio);
-                }
-            };
+        let measured = ["generated", "generic"].iter().all(|side| {
+            median_ns(&dir, &format!("{name}/{function}/{side}"), self.since).is_some()
+        });
+        if !measured {
+            return;
         }
-        pair!("inverse_dynamics", |d, s| d.inverse_dynamics(
-            black_box(&s.q),
-            black_box(&s.qd),
-            black_box(&s.qdd)
-        ));
-        pair!("mass_matrix", |d, s| d.mass_matrix(black_box(&s.q)));
-        pair!("coriolis", |d, s| d.coriolis(black_box(&s.q), black_box(&s.qd)));
-        pair!("gravity", |d, s| d.gravity(black_box(&s.q)));
-    }
-
-    /// The median over `PAIRS` burst pairs of generic time / generated time.
-    /// The order within a pair alternates, so neither side always runs on
-    /// caches the other warmed.
-    fn ratio<const N: usize, R>(
-        pool: &[State<N>; POOL],
-        generated: impl Fn(&State<N>) -> R,
-        generic: impl Fn(&State<N>) -> R,
-    ) -> f64 {
-        let burst = |f: &dyn Fn(&State<N>) -> R, start: usize| {
-            let began = Instant::now();
-            for i in start..start + Self::BURST {
-                black_box(f(&pool[i % POOL]));
-            }
-            began.elapsed().as_secs_f64()
-        };
         let mut ratios = Vec::with_capacity(Self::PAIRS);
         for pair in 0..Self::PAIRS {
             let start = pair * Self::BURST;
             let (generated_s, generic_s) = if pair % 2 == 0 {
-                let a = burst(&generated, start);
-                (a, burst(&generic, start))
+                let generated_s = Self::burst(pool, generated, start);
+                (generated_s, Self::burst(pool, generic, start))
             } else {
-                let b = burst(&generic, start);
-                (burst(&generated, start), b)
+                let generic_s = Self::burst(pool, generic, start);
+                (Self::burst(pool, generated, start), generic_s)
             };
             ratios.push(generic_s / generated_s);
         }
         ratios.sort_by(f64::total_cmp);
-        ratios[ratios.len() / 2]
+        self.ratios.insert(format!("{name}/{function}"), ratios[ratios.len() / 2]);
+    }
+
+    /// Seconds for `BURST` calls on consecutive states from `start`.
+    fn burst<const N: usize, R>(
+        pool: &[State<N>; POOL],
+        call: &impl Fn(&State<N>) -> R,
+        start: usize,
+    ) -> f64 {
+        let began = Instant::now();
+        for i in start..start + Self::BURST {
+            black_box(call(&pool[i % POOL]));
+        }
+        began.elapsed().as_secs_f64()
     }
 
     fn get(&self, name: &str, function: &str) -> Option<f64> {
