@@ -169,9 +169,10 @@ fn main() {
 
 /// The rate at which this thread retires a chain of dependent integer adds,
 /// one per cycle on every x86-64 core: the clock it actually gets. On a
-/// quiet core this is the nominal clock (2.45 GHz on this machine's EPYC);
-/// when the physical core's other hyperthread is busy (another tenant of the
-/// host), it drops to about half, and every ns figure of the run with it.
+/// quiet core this is the core's clock (2.45 GHz nominal, up to 3.0 GHz
+/// boosted on this machine's EPYC); when the physical core's other
+/// hyperthread is busy (another tenant of the host), it drops to about half,
+/// and every ns figure of the run with it.
 fn effective_clock_ghz() -> Option<f64> {
     #[cfg(target_arch = "x86_64")]
     {
@@ -197,7 +198,7 @@ fn effective_clock_ghz() -> Option<f64> {
 /// Criterion measures each benchmark for about a second, one after the
 /// other. On a virtual machine whose cores share their physical cores with
 /// other tenants (as this one's do: a one-add-per-cycle loop runs at
-/// 1.1-2.7 GHz from one second to the next), the generated and the generic
+/// 1.1-3.0 GHz from one second to the next), the generated and the generic
 /// benchmark of a pair can run at different clock rates, and the ratio of
 /// their medians then mixes speed with luck. Here the two functions run in
 /// alternating bursts of `BURST` calls (about 10-100 µs each) on the same
