@@ -14,11 +14,12 @@
 //! [`trace`], so that `Sym` can be `Copy` and implement the plain arithmetic
 //! operators the generic algorithms are written with.
 
+use robodyn_core::num_traits::{One, Zero};
 use robodyn_core::scalar::snap_unit;
 use robodyn_core::Scalar;
 use std::cell::RefCell;
 use std::collections::HashMap;
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// Index of a node in a [`Graph`].
 pub type NodeId = u32;
@@ -449,6 +450,40 @@ impl Neg for Sym {
     type Output = Sym;
     fn neg(self) -> Sym {
         Sym(with_graph(|g| g.neg(self.0)))
+    }
+}
+
+impl AddAssign for Sym {
+    fn add_assign(&mut self, o: Sym) {
+        *self = *self + o;
+    }
+}
+
+impl SubAssign for Sym {
+    fn sub_assign(&mut self, o: Sym) {
+        *self = *self - o;
+    }
+}
+
+impl MulAssign for Sym {
+    fn mul_assign(&mut self, o: Sym) {
+        *self = *self * o;
+    }
+}
+
+impl Zero for Sym {
+    fn zero() -> Sym {
+        Sym::constant(0.0)
+    }
+
+    fn is_zero(&self) -> bool {
+        with_graph(|g| g.constant_value(self.0) == Some(0.0))
+    }
+}
+
+impl One for Sym {
+    fn one() -> Sym {
+        Sym::constant(1.0)
     }
 }
 

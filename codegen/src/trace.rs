@@ -18,8 +18,8 @@ use robodyn_core::base_parameters;
 use robodyn_core::body::BodyModel;
 use robodyn_core::crba::{self, CrbaWork};
 use robodyn_core::gravity::{self, GravityWork};
+use robodyn_core::num_traits::Zero;
 use robodyn_core::rnea::{self, RneaWork, Terms};
-use robodyn_core::Scalar;
 
 /// One traced function: its graph and the node of each output entry.
 #[derive(Clone, Debug)]

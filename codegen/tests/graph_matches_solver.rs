@@ -29,7 +29,7 @@ fn inertia() -> impl Strategy<Value = Inertia> {
             let mut m = [[0.0; 3]; 3];
             for (i, row) in m.iter_mut().enumerate() {
                 for (j, e) in row.iter_mut().enumerate() {
-                    *e = (0..3).map(|k| rot[i][k] * principal[k] * rot[j][k]).sum();
+                    *e = (0..3).map(|k| rot[(i, k)] * principal[k] * rot[(j, k)]).sum();
                 }
             }
             Inertia { xx: m[0][0], yy: m[1][1], zz: m[2][2], xy: m[0][1], xz: m[0][2], yz: m[1][2] }

@@ -36,9 +36,8 @@
 //! that against the original bodies on random robots.
 
 use crate::body::{BodyModel, JointMotion};
-use crate::crba::in_parent_frame;
-use crate::rnea::Step;
-use crate::vec3::{Sym3, Vec3};
+use crate::frames::Step;
+use crate::inertia::BodyInertia;
 
 /// Regroups `bodies` (base to tip, as [`crate::body::build_bodies`] fills
 /// them) into base parameters in place. Motor inertia and friction are left
@@ -83,15 +82,13 @@ pub fn regroup(bodies: &mut [BodyModel]) {
         }
         let step = Step::<f64>::new(&at_zero, 0.0);
         let (mass, first_moment, inertia) = moved;
-        let (first_moment, inertia) =
-            in_parent_frame(&step, mass, Vec3::constant(first_moment), &Sym3::constant(inertia));
+        let moved = BodyInertia::<f64>::constant(mass, first_moment, inertia).to_parent(&step);
         let Some(parent) = bodies.get_mut(j - 1) else { continue };
-        parent.mass += mass;
-        parent.first_moment[0] += first_moment.x;
-        parent.first_moment[1] += first_moment.y;
-        parent.first_moment[2] += first_moment.z;
-        let added = [inertia.xx, inertia.yy, inertia.zz, inertia.xy, inertia.xz, inertia.yz];
-        for (entry, add) in parent.inertia.iter_mut().zip(added) {
+        parent.mass += moved.mass;
+        for (entry, add) in parent.first_moment.iter_mut().zip(moved.first_moment.iter()) {
+            *entry += add;
+        }
+        for (entry, add) in parent.inertia.iter_mut().zip(moved.rotational.entries()) {
             *entry += add;
         }
     }

@@ -21,12 +21,15 @@
 //! One formulation for both conventions means one Newton–Euler, one
 //! composite-rigid-body algorithm, one code generator.
 
+use crate::frames::Transform;
+use crate::inertia::BodyInertia;
 #[cfg(feature = "alloc")]
 use crate::model::Robot;
-use crate::model::{Convention, Joint, JointType, Link, Payload, Pose};
+use crate::model::{Convention, Joint, JointType, Payload, Pose};
 use crate::scalar::exact_sin_cos;
 #[cfg(feature = "alloc")]
 use alloc::vec::Vec;
+use nalgebra::Vector3;
 
 /// How a body moves relative to the fixed part of its step.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -97,50 +100,6 @@ impl BodyModel {
     }
 }
 
-/// A rigid transform: `p_parent = rotation * p_child + translation`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RigidTransform {
-    /// row-major rotation matrix
-    pub rotation: [[f64; 3]; 3],
-    /// m
-    pub translation: [f64; 3],
-}
-
-impl RigidTransform {
-    /// The identity.
-    pub const IDENTITY: RigidTransform = RigidTransform {
-        rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-        translation: [0.0; 3],
-    };
-
-    /// From a file's `xyz` + `rpy` pose.
-    pub fn from_pose(pose: &Pose) -> Self {
-        RigidTransform { rotation: pose.rotation(), translation: pose.xyz }
-    }
-
-    /// `Tx(a) Rx(alpha)`: the trailing part of a standard D-H step.
-    pub fn x_step(a: f64, alpha: f64) -> Self {
-        let (s, c) = exact_sin_cos(alpha);
-        RigidTransform {
-            rotation: [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]],
-            translation: [a, 0.0, 0.0],
-        }
-    }
-
-    /// `self * other`.
-    pub fn then(&self, other: &RigidTransform) -> RigidTransform {
-        RigidTransform {
-            rotation: mat_mul(&self.rotation, &other.rotation),
-            translation: self.apply(other.translation),
-        }
-    }
-
-    /// A point of the child frame in the parent frame.
-    pub fn apply(&self, p: [f64; 3]) -> [f64; 3] {
-        add(mat_vec(&self.rotation, p), self.translation)
-    }
-}
-
 /// Fills `bodies` (one per joint) from a joint table and returns the tool
 /// transform relative to the last body frame. The `payload` (tool frame) is
 /// added to the last body as one more rigid body.
@@ -153,22 +112,22 @@ pub fn build_bodies(
     tool: &Pose,
     payload: &Payload,
     bodies: &mut [BodyModel],
-) -> RigidTransform {
+) -> Transform<f64> {
     let mut previous = (1.0, 0.0, 0.0); // (cos alpha', sin alpha', a') of the first step
-    let mut tool_in_body = RigidTransform::from_pose(tool);
+    let mut tool_in_body = Transform::from_pose(tool);
     let count = joints.len().min(bodies.len());
     for (index, (joint, body)) in joints.iter().zip(bodies.iter_mut()).enumerate() {
         // The transform from body frame i to link frame i, and the fixed step into body i.
         let (link_in_body, step) = match convention {
             Convention::Modified => {
                 let (s, c) = exact_sin_cos(joint.alpha);
-                (RigidTransform::IDENTITY, (c, s, joint.a))
+                (Transform::identity(), (c, s, joint.a))
             }
             Convention::Standard => {
                 let (s, c) = exact_sin_cos(joint.alpha);
                 let step = previous;
                 previous = (c, s, joint.a);
-                (RigidTransform::x_step(joint.a, joint.alpha), step)
+                (Transform::x_step(joint.a, joint.alpha), step)
             }
         };
         let motion = match joint.joint_type {
@@ -178,10 +137,10 @@ pub fn build_bodies(
                 JointMotion::Prismatic { cos_theta, sin_theta, offset: joint.offset }
             }
         };
-        let mut inertia = BodyInertia::of_link(&joint.link, &link_in_body);
+        let mut inertia = BodyInertia::of_link(&joint.link).transformed(&link_in_body);
         if index + 1 == count {
-            tool_in_body = link_in_body.then(&RigidTransform::from_pose(tool));
-            inertia = inertia.plus(&BodyInertia::of_link(payload, &tool_in_body));
+            tool_in_body = link_in_body.then(&Transform::from_pose(tool));
+            inertia = inertia + BodyInertia::of_link(payload).transformed(&tool_in_body);
         }
         *body = BodyModel {
             cos_alpha: step.0,
@@ -189,8 +148,8 @@ pub fn build_bodies(
             a: step.2,
             motion,
             mass: inertia.mass,
-            first_moment: inertia.first_moment,
-            inertia: inertia.about_origin,
+            first_moment: inertia.first_moment.into(),
+            inertia: inertia.rotational.entries(),
             motor_inertia: joint.motor.map_or(0.0, |m| m.reflected_inertia()),
             viscous: joint.friction.viscous,
             coulomb: joint.friction.coulomb,
@@ -208,9 +167,9 @@ pub struct BodyChain {
     /// gravity in base-frame (frame 0) axes, m/s²
     pub gravity: [f64; 3],
     /// frame 0 in the world
-    pub base: RigidTransform,
+    pub base: Transform<f64>,
     /// the tool point relative to the last body frame
-    pub tool: RigidTransform,
+    pub tool: Transform<f64>,
 }
 
 #[cfg(feature = "alloc")]
@@ -220,77 +179,12 @@ impl BodyChain {
         let mut bodies = alloc::vec![BodyModel::EMPTY; robot.joints.len()];
         let tool =
             build_bodies(robot.convention, &robot.joints, &robot.tool, &robot.payload, &mut bodies);
-        let base = RigidTransform::from_pose(&robot.base);
+        let base = Transform::from_pose(&robot.base);
         BodyChain { bodies, gravity: gravity_in_base(&base, robot.gravity), base, tool }
     }
 }
 
 /// World-frame gravity expressed in base-frame axes: `R_base^T g`.
-pub fn gravity_in_base(base: &RigidTransform, gravity_world: [f64; 3]) -> [f64; 3] {
-    mat_vec(&transpose(&base.rotation), gravity_world)
-}
-
-/// Mass, first moment and inertia about the origin of one frame.
-struct BodyInertia {
-    mass: f64,
-    first_moment: [f64; 3],
-    about_origin: [f64; 6],
-}
-
-impl BodyInertia {
-    /// A link (or payload) given in its own frame, seen from a frame in which
-    /// its frame sits at `placement`.
-    fn of_link(link: &Link, placement: &RigidTransform) -> Self {
-        let m = link.mass;
-        let c = placement.apply(link.com);
-        let r = &placement.rotation;
-        // I_com in the new axes: R I R^T.
-        let rotated = mat_mul(&mat_mul(r, &link.inertia.matrix()), &transpose(r));
-        // Parallel axis: I_o = I_com + m (|c|² 1 - c c^T).
-        let cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-        let full = |i: usize, j: usize| {
-            let delta = if i == j { cc } else { 0.0 };
-            rotated[i][j] + m * (delta - c[i] * c[j])
-        };
-        BodyInertia {
-            mass: m,
-            first_moment: [m * c[0], m * c[1], m * c[2]],
-            about_origin: [full(0, 0), full(1, 1), full(2, 2), full(0, 1), full(0, 2), full(1, 2)],
-        }
-    }
-
-    fn plus(&self, other: &BodyInertia) -> BodyInertia {
-        let mut sum = BodyInertia {
-            mass: self.mass + other.mass,
-            first_moment: add(self.first_moment, other.first_moment),
-            about_origin: self.about_origin,
-        };
-        for (s, o) in sum.about_origin.iter_mut().zip(other.about_origin) {
-            *s += o;
-        }
-        sum
-    }
-}
-
-fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-
-fn mat_vec(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
-    let row = |r: &[f64; 3]| r[0] * v[0] + r[1] * v[1] + r[2] * v[2];
-    [row(&m[0]), row(&m[1]), row(&m[2])]
-}
-
-fn mat_mul(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    let mut out = [[0.0; 3]; 3];
-    for (i, row) in out.iter_mut().enumerate() {
-        for (j, entry) in row.iter_mut().enumerate() {
-            *entry = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
-        }
-    }
-    out
-}
-
-fn transpose(m: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    [[m[0][0], m[1][0], m[2][0]], [m[0][1], m[1][1], m[2][1]], [m[0][2], m[1][2], m[2][2]]]
+pub fn gravity_in_base(base: &Transform<f64>, gravity_world: [f64; 3]) -> [f64; 3] {
+    (base.rotation.transpose() * Vector3::from(gravity_world)).into()
 }

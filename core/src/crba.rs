@@ -23,28 +23,23 @@
 //! its axis. Reflected motor inertia is added to the diagonal.
 
 use crate::body::BodyModel;
-use crate::rnea::Step;
-use crate::vec3::{Sym3, Vec3};
+use crate::frames::Step;
+use crate::inertia::BodyInertia;
 use crate::Scalar;
+use nalgebra::Vector3;
 
 /// Per-body scratch space for [`mass_matrix`].
 #[derive(Clone, Copy, Debug)]
 pub struct CrbaWork<S> {
     step: Step<S>,
-    mass: S,
-    first_moment: Vec3<S>,
-    inertia: Sym3<S>,
+    /// the body and, after the fold, all bodies outboard of it
+    composite: BodyInertia<S>,
 }
 
 impl<S: Scalar> CrbaWork<S> {
     /// Zeroed scratch.
     pub fn new() -> Self {
-        CrbaWork {
-            step: Step::zeroed(),
-            mass: S::zero(),
-            first_moment: Vec3::zero(),
-            inertia: Sym3::zero(),
-        }
+        CrbaWork { step: Step::zeroed(), composite: BodyInertia::zero() }
     }
 }
 
@@ -70,9 +65,7 @@ pub fn mass_matrix<S: Scalar>(
     for (body, state) in bodies.iter().zip(work.iter_mut()) {
         *state = CrbaWork {
             step: Step::zeroed(),
-            mass: S::constant(body.mass),
-            first_moment: Vec3::constant(body.first_moment),
-            inertia: Sym3::constant(body.inertia),
+            composite: BodyInertia::constant(body.mass, body.first_moment, body.inertia),
         };
     }
     Step::each(bodies, q, |i, step| {
@@ -85,11 +78,7 @@ pub fn mass_matrix<S: Scalar>(
     let mut inward = work.iter_mut().rev();
     if let Some(mut child) = inward.next() {
         for parent in inward {
-            let (first_moment, inertia) =
-                in_parent_frame(&child.step, child.mass, child.first_moment, &child.inertia);
-            parent.mass = parent.mass + child.mass;
-            parent.first_moment = parent.first_moment + first_moment;
-            parent.inertia = parent.inertia + inertia;
+            parent.composite = parent.composite + child.composite.to_parent(&child.step);
             child = parent;
         }
     }
@@ -105,13 +94,14 @@ pub fn mass_matrix<S: Scalar>(
             *m = entry;
         }
     };
-    for (j, (composite, body_j)) in work.iter().zip(bodies).enumerate() {
+    for (j, (state, body_j)) in work.iter().zip(bodies).enumerate() {
+        let composite = &state.composite;
         let h = composite.first_moment;
-        let i_o = composite.inertia;
+        let i_o = composite.rotational;
         let (mut force, mut moment) = if body_j.is_prismatic() {
-            (Vec3::new(zero, zero, composite.mass), Vec3::new(h.y, -h.x, zero))
+            (Vector3::new(zero, zero, composite.mass), Vector3::new(h.y, -h.x, zero))
         } else {
-            (Vec3::new(-h.y, h.x, zero), Vec3::new(i_o.xz, i_o.yz, i_o.zz))
+            (Vector3::new(-h.y, h.x, zero), Vector3::new(i_o.xz, i_o.yz, i_o.zz))
         };
         let diagonal = if body_j.is_prismatic() { force.z } else { moment.z };
         set(
@@ -135,7 +125,7 @@ pub fn mass_matrix<S: Scalar>(
         for (i, (body_i, outer)) in inner.iter().zip(outer).enumerate().rev() {
             let step = outer.step;
             force = step.to_parent(force);
-            moment = step.to_parent(moment) + step.origin.cross(force);
+            moment = step.to_parent(moment) + step.origin.cross(&force);
             set(i + 1, j, if body_i.is_prismatic() { force.z } else { moment.z });
         }
         let step = outer_0.step;
@@ -148,42 +138,4 @@ pub fn mass_matrix<S: Scalar>(
         };
         set(0, j, entry);
     }
-}
-
-/// A body's first moment and rotational inertia (mass `m`, first moment `h`
-/// and inertia `I` about its own origin, body axes) seen from its parent:
-/// about the parent's origin, in parent axes, through the body's `step`.
-/// With `h` and `I` rotated into parent axes, `o` the body origin and
-/// `g = h + m o`:
-///
-/// ```text
-/// h_p = g
-/// I_p = R I R^T + ((h + g).o) 1 - (g o^T + o h^T)
-/// ```
-///
-/// (the parallel-axis shift `2 (h.o) + m o.o` on the diagonal, less
-/// `h o^T + o h^T + m o o^T`, regrouped).
-#[inline(always)]
-pub(crate) fn in_parent_frame<S: Scalar>(
-    step: &Step<S>,
-    m: S,
-    first_moment: Vec3<S>,
-    inertia: &Sym3<S>,
-) -> (Vec3<S>, Sym3<S>) {
-    let o = step.origin;
-    let h = step.to_parent(first_moment);
-    let rotated = step.sym_to_parent(inertia);
-    let mo = o.scale(m);
-    let g = h + mo;
-    let u = (h + h) + mo;
-    let diagonal = u.dot(o);
-    let shift = Sym3 {
-        xx: diagonal - o.x * u.x,
-        yy: diagonal - o.y * u.y,
-        zz: diagonal - o.z * u.z,
-        xy: -(g.x * o.y + o.x * h.y),
-        xz: -(g.x * o.z + o.x * h.z),
-        yz: -(g.y * o.z + o.y * h.z),
-    };
-    (g, rotated + shift)
 }

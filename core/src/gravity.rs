@@ -19,21 +19,21 @@
 //! gravity comes out as an exact zero instead of a sum that cancels.
 
 use crate::body::BodyModel;
-use crate::rnea::Step;
-use crate::vec3::Vec3;
+use crate::frames::{constant_vector, Step};
 use crate::Scalar;
+use nalgebra::Vector3;
 
 /// Per-body scratch space for [`gravity_torques`].
 #[derive(Clone, Copy, Debug)]
 pub struct GravityWork<S> {
     step: Option<Step<S>>,
-    accel: Vec3<S>,
+    accel: Vector3<S>,
 }
 
 impl<S: Scalar> GravityWork<S> {
     /// Zeroed scratch.
     pub fn new() -> Self {
-        GravityWork { step: None, accel: Vec3::zero() }
+        GravityWork { step: None, accel: Vector3::zeros() }
     }
 }
 
@@ -52,7 +52,7 @@ pub fn gravity_torques<S: Scalar>(
     work: &mut [GravityWork<S>],
     tau: &mut [S],
 ) {
-    let mut accel = Vec3::<S>::constant([-gravity[0], -gravity[1], -gravity[2]]);
+    let mut accel = constant_vector::<S>([-gravity[0], -gravity[1], -gravity[2]]);
     let n = bodies.len().min(q.len()).min(work.len());
     let (Some(bodies), Some(q), Some(work)) = (bodies.get(..n), q.get(..n), work.get_mut(..n))
     else {
@@ -73,17 +73,16 @@ pub fn gravity_torques<S: Scalar>(
     // The composite of the bodies outboard of the current one, in the
     // current body's parent... carried as (mass, first moment in this frame).
     let mut outboard_mass = 0.0;
-    let mut outboard_moment = Vec3::<S>::zero();
+    let mut outboard_moment = Vector3::<S>::zeros();
     let mut child_step: Option<Step<S>> = None;
     for ((body, state), tau_i) in
         bodies.iter().zip(work.iter()).zip(tau.iter_mut()).take(count).rev()
     {
-        let mut moment = Vec3::constant(body.first_moment);
+        let mut moment = constant_vector(body.first_moment);
         if let Some(step) = child_step {
             // H_i += R H_{i+1} + M_{i+1} o_{i+1}
-            moment = moment
-                + step.to_parent(outboard_moment)
-                + step.origin.scale(S::constant(outboard_mass));
+            moment =
+                moment + step.to_parent(outboard_moment) + step.origin * S::constant(outboard_mass);
         }
         let mass = body.mass + outboard_mass;
         let a = state.accel;

@@ -31,12 +31,14 @@ pub mod base_parameters;
 pub mod body;
 pub mod crba;
 pub mod dynamics;
+pub mod frames;
 pub mod gravity;
+pub mod inertia;
+pub mod kinematics;
 pub mod model;
 pub mod rnea;
 pub mod scalar;
 pub mod trig;
-pub mod vec3;
 
 #[cfg(feature = "yaml")]
 pub mod loader;
@@ -45,6 +47,8 @@ pub use body::{BodyModel, JointMotion};
 #[cfg(feature = "alloc")]
 pub use dynamics::DynamicNewtonEuler;
 pub use dynamics::{DofMismatch, Dynamics, NewtonEuler};
+pub use frames::Transform;
+pub use kinematics::ToolKinematics;
 #[cfg(feature = "yaml")]
 pub use loader::LoadError;
 #[cfg(feature = "alloc")]
@@ -53,7 +57,8 @@ pub use model::{
     Convention, Friction, Inertia, Joint, JointLimits, JointType, Link, Motor, Payload, Pose,
 };
 pub use scalar::Scalar;
-pub use vec3::Vec3;
 
 /// Re-exported so that users and generated code name one nalgebra.
 pub use nalgebra;
+/// Re-exported for [`Scalar`]'s `Zero` and `One` supertraits.
+pub use num_traits;

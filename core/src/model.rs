@@ -47,16 +47,22 @@ impl Pose {
     /// The rotation matrix `Rz(yaw) Ry(pitch) Rx(roll)`, row-major, with
     /// entries within a few ulps of 0 or ±1 snapped (so `rpy: [pi, 0, 0]` is
     /// exactly `diag(1, -1, -1)`).
-    pub fn rotation(&self) -> [[f64; 3]; 3] {
+    pub fn rotation(&self) -> nalgebra::Matrix3<f64> {
         let (sr, cr) = crate::scalar::exact_sin_cos(self.rpy[0]);
         let (sp, cp) = crate::scalar::exact_sin_cos(self.rpy[1]);
         let (sy, cy) = crate::scalar::exact_sin_cos(self.rpy[2]);
-        let snap = crate::scalar::snap_unit;
-        [
-            [snap(cy * cp), snap(cy * sp * sr - sy * cr), snap(cy * sp * cr + sy * sr)],
-            [snap(sy * cp), snap(sy * sp * sr + cy * cr), snap(sy * sp * cr - cy * sr)],
-            [snap(-sp), snap(cp * sr), snap(cp * cr)],
-        ]
+        nalgebra::Matrix3::new(
+            cy * cp,
+            cy * sp * sr - sy * cr,
+            cy * sp * cr + sy * sr,
+            sy * cp,
+            sy * sp * sr + cy * cr,
+            sy * sp * cr - cy * sr,
+            -sp,
+            cp * sr,
+            cp * cr,
+        )
+        .map(crate::scalar::snap_unit)
     }
 }
 

@@ -45,183 +45,11 @@
 //! The first body's parent is the base, at rest (`w_p = wd_p = 0`, `U_p = 0`):
 //! its step leaves those terms out, which only the generic solver notices.
 
-use crate::body::{BodyModel, JointMotion};
-use crate::vec3::{Sym3, Vec3};
+use crate::body::BodyModel;
+use crate::frames::{constant_vector, Step};
+use crate::inertia::Sym3;
 use crate::Scalar;
-
-/// The transform from a parent body frame into a body frame at one
-/// configuration: `R = Rx(alpha) Rz(theta)`, origin `o` in parent axes.
-#[derive(Clone, Copy, Debug)]
-pub struct Step<S> {
-    cos_alpha: S,
-    sin_alpha: S,
-    cos_theta: S,
-    sin_theta: S,
-    /// the body origin in parent-frame axes
-    pub origin: Vec3<S>,
-}
-
-impl<S: Scalar> Step<S> {
-    /// All zeros: a placeholder for scratch space, not a rotation.
-    pub(crate) fn zeroed() -> Self {
-        let z = S::zero();
-        Step { cos_alpha: z, sin_alpha: z, cos_theta: z, sin_theta: z, origin: Vec3::zero() }
-    }
-
-    /// The step of `body` at joint position `q` (one `sin_cos` per revolute joint).
-    #[inline(always)]
-    pub fn new(body: &BodyModel, q: S) -> Self {
-        match Self::angle(body, q) {
-            Some(theta) => {
-                let (sin_theta, cos_theta) = theta.sin_cos();
-                Self::revolute(body, sin_theta, cos_theta)
-            }
-            None => Self::prismatic(body, q),
-        }
-    }
-
-    /// `theta = q + offset` of a revolute joint; `None` for a prismatic one.
-    #[inline(always)]
-    fn angle(body: &BodyModel, q: S) -> Option<S> {
-        match body.motion {
-            JointMotion::Revolute { offset, .. } => {
-                Some(if offset == 0.0 { q } else { q + S::constant(offset) })
-            }
-            JointMotion::Prismatic { .. } => None,
-        }
-    }
-
-    /// The step of a revolute `body` from the sine and cosine of its angle.
-    #[inline(always)]
-    fn revolute(body: &BodyModel, sin_theta: S, cos_theta: S) -> Self {
-        let d = match body.motion {
-            JointMotion::Revolute { d, .. } => d,
-            JointMotion::Prismatic { .. } => 0.0,
-        };
-        // o = Rx(alpha) (a, 0, d) = (a, -sin(alpha) d, cos(alpha) d)
-        let origin = Vec3::constant([body.a, -body.sin_alpha * d, body.cos_alpha * d]);
-        Step {
-            cos_alpha: S::constant(body.cos_alpha),
-            sin_alpha: S::constant(body.sin_alpha),
-            cos_theta,
-            sin_theta,
-            origin,
-        }
-    }
-
-    /// The step of a prismatic `body` at joint position `q`.
-    #[inline(always)]
-    fn prismatic(body: &BodyModel, q: S) -> Self {
-        let (cos_theta, sin_theta, offset) = match body.motion {
-            JointMotion::Prismatic { cos_theta, sin_theta, offset } => {
-                (cos_theta, sin_theta, offset)
-            }
-            JointMotion::Revolute { .. } => (1.0, 0.0, 0.0),
-        };
-        let cos_alpha = S::constant(body.cos_alpha);
-        let sin_alpha = S::constant(body.sin_alpha);
-        let d = if offset == 0.0 { q } else { q + S::constant(offset) };
-        let origin = Vec3::new(S::constant(body.a), -(sin_alpha * d), cos_alpha * d);
-        Step {
-            cos_alpha,
-            sin_alpha,
-            cos_theta: S::constant(cos_theta),
-            sin_theta: S::constant(sin_theta),
-            origin,
-        }
-    }
-
-    /// The steps of all `bodies` at `q`, each handed to `set(index, step)`,
-    /// with the sines and cosines of the revolute joints taken two at a time
-    /// ([`Scalar::sin_cos_pair`]: on `f64` both angles share one SIMD
-    /// register, about 40 % fewer instructions than two calls; a symbolic
-    /// scalar makes the same two calls as [`Step::new`]).
-    #[inline(always)]
-    pub fn each(bodies: &[BodyModel], q: &[S], mut set: impl FnMut(usize, Step<S>)) {
-        let mut waiting: Option<(usize, &BodyModel, S)> = None;
-        for (i, (body, &qi)) in bodies.iter().zip(q).enumerate() {
-            let Some(theta) = Self::angle(body, qi) else {
-                set(i, Self::prismatic(body, qi));
-                continue;
-            };
-            match waiting.take() {
-                Some((j, first, first_theta)) => {
-                    let [(s_j, c_j), (s_i, c_i)] = S::sin_cos_pair(first_theta, theta);
-                    set(j, Self::revolute(first, s_j, c_j));
-                    set(i, Self::revolute(body, s_i, c_i));
-                }
-                None => waiting = Some((i, body, theta)),
-            }
-        }
-        if let Some((j, body, theta)) = waiting {
-            let (s, c) = theta.sin_cos();
-            set(j, Self::revolute(body, s, c));
-        }
-    }
-
-    /// `R^T v`: parent-frame axes to body-frame axes.
-    #[inline(always)]
-    pub fn to_body(&self, v: Vec3<S>) -> Vec3<S> {
-        // Rx(alpha)^T first, then Rz(theta)^T.
-        let y = self.cos_alpha * v.y + self.sin_alpha * v.z;
-        let z = self.cos_alpha * v.z - self.sin_alpha * v.y;
-        Vec3::new(
-            self.cos_theta * v.x + self.sin_theta * y,
-            self.cos_theta * y - self.sin_theta * v.x,
-            z,
-        )
-    }
-
-    /// `R v`: body-frame axes to parent-frame axes.
-    #[inline(always)]
-    pub fn to_parent(&self, v: Vec3<S>) -> Vec3<S> {
-        // Rz(theta) first, then Rx(alpha).
-        let x = self.cos_theta * v.x - self.sin_theta * v.y;
-        let y = self.sin_theta * v.x + self.cos_theta * v.y;
-        Vec3::new(
-            x,
-            self.cos_alpha * y - self.sin_alpha * v.z,
-            self.sin_alpha * y + self.cos_alpha * v.z,
-        )
-    }
-
-    /// `(R v).z`, the same arithmetic as the z of [`Step::to_parent`].
-    #[inline(always)]
-    pub fn z_to_parent(&self, v: Vec3<S>) -> S {
-        self.sin_alpha * (self.sin_theta * v.x + self.cos_theta * v.y) + self.cos_alpha * v.z
-    }
-
-    /// `R S R^T` of a symmetric matrix given in body axes: `Rz(theta)` and
-    /// then `Rx(alpha)`, each a congruence by a plane rotation (23
-    /// operations each where six matrix-vector products would take 72; with
-    /// alpha a right angle or zero the second is a signed permutation and
-    /// costs nothing in generated code).
-    pub fn sym_to_parent(&self, s: &Sym3<S>) -> Sym3<S> {
-        // Rz: rotates the (x, y) plane, z fixed.
-        let (xx, yy, xy, xz, yz) =
-            plane_congruence(self.cos_theta, self.sin_theta, s.xx, s.yy, s.xy, s.xz, s.yz);
-        // Rx: rotates the (y, z) plane, x fixed.
-        let (yy, zz, yz, xy, xz) =
-            plane_congruence(self.cos_alpha, self.sin_alpha, yy, s.zz, yz, xy, xz);
-        Sym3 { xx, yy, zz, xy, xz, yz }
-    }
-}
-
-/// `R S R^T` for the rotation `R = [[c, -s], [s, c]]` of one coordinate
-/// plane `(u, v)`, the third axis `w` fixed: `(uu, vv, uv, uw, vw)` to the
-/// same entries of the result (`ww` is unchanged).
-#[inline(always)]
-fn plane_congruence<S: Scalar>(c: S, s: S, uu: S, vv: S, uv: S, uw: S, vw: S) -> (S, S, S, S, S) {
-    let (cc, ss, cs) = (c * c, s * s, c * s);
-    let cross = cs * uv + cs * uv;
-    (
-        cc * uu + ss * vv - cross,
-        ss * uu + cc * vv + cross,
-        cs * (uu - vv) + (cc - ss) * uv,
-        c * uw - s * vw,
-        s * uw + c * vw,
-    )
-}
+use nalgebra::Vector3;
 
 /// `U = [wd]x + [w]x [w]x` of one body (Khalil & Kleinfinger 1987; Khalil &
 /// Dombre ch. 9, see the module documentation): the acceleration of a point
@@ -233,13 +61,13 @@ fn plane_congruence<S: Scalar>(c: S, s: S, uu: S, vv: S, uv: S, uw: S, vw: S) ->
 #[derive(Clone, Copy, Debug)]
 struct Spin<S> {
     /// `w_x^2, w_y^2, w_z^2`
-    squares: Vec3<S>,
+    squares: Vector3<S>,
     /// `w_x w_y, w_x w_z, w_y w_z`
     xy: S,
     xz: S,
     yz: S,
     /// minus the diagonal of `U`: `(w_y^2 + w_z^2, w_x^2 + w_z^2, w_x^2 + w_y^2)`
-    diagonal: Vec3<S>,
+    diagonal: Vector3<S>,
     /// `U[0][1], U[0][2], U[1][0], U[1][2], U[2][0], U[2][1]`
     u01: S,
     u02: S,
@@ -255,11 +83,11 @@ impl<S: Scalar> Spin<S> {
     fn zero() -> Self {
         let z = S::zero();
         Spin {
-            squares: Vec3::zero(),
+            squares: Vector3::zeros(),
             xy: z,
             xz: z,
             yz: z,
-            diagonal: Vec3::zero(),
+            diagonal: Vector3::zeros(),
             u01: z,
             u02: z,
             u10: z,
@@ -271,15 +99,15 @@ impl<S: Scalar> Spin<S> {
 
     /// `U` of a body with angular velocity `w` and acceleration `wd`.
     #[inline(always)]
-    fn new(w: Vec3<S>, wd: Vec3<S>) -> Self {
-        let squares = Vec3::new(w.x * w.x, w.y * w.y, w.z * w.z);
+    fn new(w: Vector3<S>, wd: Vector3<S>) -> Self {
+        let squares = Vector3::new(w.x * w.x, w.y * w.y, w.z * w.z);
         let (xy, xz, yz) = (w.x * w.y, w.x * w.z, w.y * w.z);
         Spin {
             squares,
             xy,
             xz,
             yz,
-            diagonal: Vec3::new(
+            diagonal: Vector3::new(
                 squares.y + squares.z,
                 squares.x + squares.z,
                 squares.x + squares.y,
@@ -295,8 +123,8 @@ impl<S: Scalar> Spin<S> {
 
     /// `U p = wd x p + w x (w x p)`.
     #[inline(always)]
-    fn apply(&self, p: Vec3<S>) -> Vec3<S> {
-        Vec3::new(
+    fn apply(&self, p: Vector3<S>) -> Vector3<S> {
+        Vector3::new(
             self.u01 * p.y + self.u02 * p.z - self.diagonal.x * p.x,
             self.u10 * p.x + self.u12 * p.z - self.diagonal.y * p.y,
             self.u20 * p.x + self.u21 * p.y - self.diagonal.z * p.z,
@@ -306,13 +134,13 @@ impl<S: Scalar> Spin<S> {
     /// `w x (I w)` for `I = [xx, yy, zz, xy, xz, yz]`, written in the
     /// products `w_a w_b`: with `I` diagonal, three multiplications.
     #[inline(always)]
-    fn gyroscopic(&self, inertia: &[f64; 6]) -> Vec3<S> {
+    fn gyroscopic(&self, inertia: &[f64; 6]) -> Vector3<S> {
         let [ixy, ixz, iyz] = [inertia[3], inertia[4], inertia[5]].map(S::constant);
         let [dx, dy, dz] =
             [inertia[2] - inertia[1], inertia[0] - inertia[2], inertia[1] - inertia[0]]
                 .map(S::constant);
         let sq = self.squares;
-        Vec3::new(
+        Vector3::new(
             dx * self.yz + (ixz * self.xy - ixy * self.xz) + iyz * (sq.y - sq.z),
             dy * self.xz + (ixy * self.yz - iyz * self.xy) + ixz * (sq.z - sq.x),
             dz * self.xy + (iyz * self.xz - ixz * self.yz) + ixy * (sq.x - sq.y),
@@ -326,14 +154,14 @@ impl<S: Scalar> Spin<S> {
 #[derive(Clone, Copy, Debug)]
 pub struct RneaWork<S> {
     step: Step<S>,
-    force: Vec3<S>,
-    moment: Vec3<S>,
+    force: Vector3<S>,
+    moment: Vector3<S>,
 }
 
 impl<S: Scalar> RneaWork<S> {
     /// Zeroed scratch.
     pub fn new() -> Self {
-        RneaWork { step: Step::zeroed(), force: Vec3::zero(), moment: Vec3::zero() }
+        RneaWork { step: Step::zeroed(), force: Vector3::zeros(), moment: Vector3::zeros() }
     }
 }
 
@@ -417,12 +245,12 @@ fn newton_euler<S: Scalar, const VELOCITY: bool, const ACCELERATION: bool>(
     // The first body's parent is the base, which does not move: its step
     // is a copy of the others with the parent's velocity terms left out.
     let mut motion = Motion {
-        omega: Vec3::zero(),
-        omega_dot: Vec3::zero(),
+        omega: Vector3::zeros(),
+        omega_dot: Vector3::zeros(),
         spin: Spin::zero(),
         accel: match gravity {
-            Some(g) => Vec3::constant([-g[0], -g[1], -g[2]]),
-            None => Vec3::zero(),
+            Some(g) => constant_vector([-g[0], -g[1], -g[2]]),
+            None => Vector3::zeros(),
         },
     };
     Step::each(bodies, q, |i, step| {
@@ -459,7 +287,7 @@ fn newton_euler<S: Scalar, const VELOCITY: bool, const ACCELERATION: bool>(
     {
         let f = step.to_parent(force);
         force = state.force + f;
-        moment = state.moment + step.to_parent(moment) + step.origin.cross(f);
+        moment = state.moment + step.to_parent(moment) + step.origin.cross(&f);
         *tau_i = joint_torque::<S, ACCELERATION>(body, force, moment, qdd.get(i));
         step = state.step;
     }
@@ -470,10 +298,10 @@ fn newton_euler<S: Scalar, const VELOCITY: bool, const ACCELERATION: bool>(
 /// body's axes.
 #[derive(Clone, Copy, Debug)]
 struct Motion<S> {
-    omega: Vec3<S>,
-    omega_dot: Vec3<S>,
+    omega: Vector3<S>,
+    omega_dot: Vector3<S>,
     spin: Spin<S>,
-    accel: Vec3<S>,
+    accel: Vector3<S>,
 }
 
 /// One body of the outward recursion: its motion from its parent's (updated
@@ -502,7 +330,7 @@ fn outward_step<
     if VELOCITY && !FROM_BASE {
         accel_parent = accel_parent + spin.apply(o);
     } else if moving && !FROM_BASE {
-        accel_parent = accel_parent + omega_dot.cross(o);
+        accel_parent = accel_parent + omega_dot.cross(&o);
     }
     let omega_in = if VELOCITY && !FROM_BASE { step.to_body(omega) } else { omega };
     let omega_dot_in = if moving && !FROM_BASE { step.to_body(omega_dot) } else { omega_dot };
@@ -512,7 +340,7 @@ fn outward_step<
         // 2 w x (qd z) + qdd z
         if VELOCITY && !FROM_BASE {
             let two_qd = qd + qd;
-            accel = accel + Vec3::new(omega.y * two_qd, -(omega.x * two_qd), zero);
+            accel = accel + Vector3::new(omega.y * two_qd, -(omega.x * two_qd), zero);
         }
         if ACCELERATION {
             accel.z = accel.z + qdd;
@@ -521,8 +349,8 @@ fn outward_step<
         if VELOCITY && FROM_BASE {
             omega.z = qd;
         } else if VELOCITY {
-            omega = Vec3::new(omega_in.x, omega_in.y, omega_in.z + qd);
-            omega_dot = Vec3::new(
+            omega = Vector3::new(omega_in.x, omega_in.y, omega_in.z + qd);
+            omega_dot = Vector3::new(
                 omega_dot_in.x + omega_in.y * qd,
                 omega_dot_in.y - omega_in.x * qd,
                 omega_dot_in.z,
@@ -534,11 +362,11 @@ fn outward_step<
             omega_dot.z = omega_dot.z + qdd;
         }
     }
-    let h = Vec3::constant(body.first_moment);
+    let h = constant_vector(body.first_moment);
     let inertia = Sym3::constant(body.inertia);
     let m = S::constant(body.mass);
-    let mut force = accel.scale(m);
-    let mut moment = h.cross(accel);
+    let mut force = accel * m;
+    let mut moment = h.cross(&accel);
     if moving {
         moment = inertia * omega_dot + moment;
     }
@@ -548,16 +376,15 @@ fn outward_step<
         force = force + spin.apply(h);
         // The products form folds to three multiplications for a diagonal
         // inertia; on f64, where nothing folds, `I w` and a cross product
-        // are fewer instructions (3386 against 3474 per PUMA inverse
-        // dynamics, callgrind).
+        // are fewer instructions (callgrind counts both).
         moment = moment
             + if S::FOLDS_CONSTANTS {
                 spin.gyroscopic(&body.inertia)
             } else {
-                omega.cross(inertia * omega)
+                omega.cross(&(inertia * omega))
             };
     } else if moving {
-        force = force + omega_dot.cross(h);
+        force = force + omega_dot.cross(&h);
     }
     *motion = Motion { omega, omega_dot, spin, accel };
     RneaWork { step, force, moment }
@@ -568,8 +395,8 @@ fn outward_step<
 #[inline(always)]
 fn joint_torque<S: Scalar, const ACCELERATION: bool>(
     body: &BodyModel,
-    force: Vec3<S>,
-    moment: Vec3<S>,
+    force: Vector3<S>,
+    moment: Vector3<S>,
     qdd: Option<&S>,
 ) -> S {
     let axis = if body.is_prismatic() { force.z } else { moment.z };

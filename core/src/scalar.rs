@@ -2,15 +2,33 @@
 //!
 //! Kept deliberately small (ring operations, constants, one `sin_cos`) so that
 //! a symbolic expression type can implement it: `robodyn-codegen` runs the very
-//! same [`rnea`](crate::rnea) and [`crba`](crate::crba) on its symbolic scalar
-//! to produce specialised code. The robot's own numbers enter through
+//! same [`rnea`](crate::rnea), [`crba`](crate::crba) and
+//! [`kinematics`](crate::kinematics) on its symbolic scalar to produce
+//! specialised code. The robot's own numbers enter through
 //! [`Scalar::constant`], joint variables are ordinary values of the scalar.
+//!
+//! The supertraits are what nalgebra asks of a matrix entry for products,
+//! sums and cross products (`nalgebra::Scalar`, `Zero`, `One` and the
+//! closed assigning operators), so that vectors and rotations over any
+//! scalar are nalgebra's `Vector3<S>` and `Matrix3<S>`: no second matrix
+//! library beside it.
 
-use core::ops::{Add, Mul, Neg, Sub};
+use core::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+use num_traits::{One, Zero};
 
 /// A number the dynamics algorithms can compute with.
 pub trait Scalar:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+    nalgebra::Scalar
+    + Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+    + MulAssign
+    + Zero
+    + One
 {
     /// A model constant (a D-H length, a mass, an inertia entry, ...).
     fn constant(value: f64) -> Self;
@@ -32,18 +50,6 @@ pub trait Scalar:
     /// dense numbers (and vectorises better) when it is false; the results
     /// agree to rounding, and the tests compare the two.
     const FOLDS_CONSTANTS: bool = false;
-
-    /// The additive identity.
-    #[inline(always)]
-    fn zero() -> Self {
-        Self::constant(0.0)
-    }
-
-    /// The multiplicative identity.
-    #[inline(always)]
-    fn one() -> Self {
-        Self::constant(1.0)
-    }
 }
 
 impl Scalar for f64 {
@@ -65,16 +71,6 @@ impl Scalar for f64 {
     fn sin_cos_pair(a: Self, b: Self) -> [(Self, Self); 2] {
         let ([sin_a, sin_b], [cos_a, cos_b]) = crate::trig::sin_cos_n([a, b]);
         [(sin_a, cos_a), (sin_b, cos_b)]
-    }
-
-    #[inline(always)]
-    fn zero() -> Self {
-        0.0
-    }
-
-    #[inline(always)]
-    fn one() -> Self {
-        1.0
     }
 }
 

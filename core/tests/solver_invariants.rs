@@ -32,7 +32,7 @@ impl Rng {
             rpy: [self.uniform(-3.0, 3.0), self.uniform(-3.0, 3.0), self.uniform(-3.0, 3.0)],
         }
         .rotation();
-        let e = |i: usize, j: usize| (0..3).map(|k| rot[i][k] * principal[k] * rot[j][k]).sum();
+        let e = |i: usize, j: usize| (0..3).map(|k| rot[(i, k)] * principal[k] * rot[(j, k)]).sum();
         Inertia { xx: e(0, 0), yy: e(1, 1), zz: e(2, 2), xy: e(0, 1), xz: e(0, 2), yz: e(1, 2) }
     }
 

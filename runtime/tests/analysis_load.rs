@@ -281,7 +281,7 @@ fn a_payload_moving_with_the_tool_feels_its_inertia() {
         &Payload::default(),
         &mut bodies,
     );
-    let kin = Kinematics::new(bodies, &robodyn::body::RigidTransform::IDENTITY, &tool_in_body);
+    let kin = Kinematics::new(bodies, &robodyn::Transform::identity(), &tool_in_body);
     let dynamics = NewtonEuler::from_bodies(bodies, [0.0; 3]);
     let payload = link(0.0, [0.0; 3], inertia(0.0, 0.0, 0.3));
     let q = SVector::<f64, 6>::new(0.1, 0.4, -0.3, 0.7, FRAC_PI_2 * 0.5, 0.2);

@@ -35,7 +35,7 @@ use progress::Progress;
 use robodyn::analysis::{PathError, PathFailure};
 use robodyn::kinematics::{IkError, Kinematics, SphericalWristIk};
 use robodyn::model::JointLimits;
-use robodyn::nalgebra::{Matrix3, Rotation3, SVector, Vector3};
+use robodyn::nalgebra::{Rotation3, SVector, Vector3};
 use robodyn::trajectory::{CartesianLine, Profile};
 use robodyn::{Dynamics, NewtonEuler, Pose, Robot};
 use run::{Context, JointPath, LoadResult, RunError};
@@ -182,11 +182,6 @@ fn robot_file(s: &Scenario) -> String {
     }
 }
 
-fn rotation(pose: &Pose) -> Matrix3<f64> {
-    let r = pose.rotation();
-    Matrix3::new(r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2])
-}
-
 /// Generated dynamics for a bundled robot, unless the scenario's base
 /// changes gravity in the base frame (which the generated code has built
 /// in): a base rotation about the gravity axis, or a translation, keeps
@@ -196,7 +191,7 @@ pub fn choose_solver(s: &Scenario) -> Solver {
         return Solver::Generic(format!("{} is not one of the bundled robot files", robot_file(s)));
     };
     let g = Vector3::from(s.robot.gravity);
-    let in_base = |pose: &Pose| rotation(pose).transpose() * g;
+    let in_base = |pose: &Pose| pose.rotation().transpose() * g;
     let file_gravity = in_base(&s.robot.base);
     let kept = s
         .base
@@ -240,7 +235,7 @@ fn build_motion(s: &Scenario, robot: &Robot) -> Result<Motion, String> {
                     )
                     .to_string());
             }
-            let rot = |p: &Pose| Rotation3::from_matrix_unchecked(rotation(p));
+            let rot = |p: &Pose| Rotation3::from_matrix_unchecked(p.rotation());
             let line = CartesianLine::new(
                 Vector3::from(from.xyz),
                 rot(from),

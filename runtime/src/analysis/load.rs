@@ -49,7 +49,6 @@
 //! motion enters, so one [`ToolState`] per sample serves any number of loads
 //! ([`load_torques`], [`joint_torques_for_loads`]).
 
-use super::chain::Chain;
 use crate::kinematics::Kinematics;
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3, Vector6};
 use robodyn_core::model::{Inertia, Link};
@@ -232,14 +231,15 @@ impl<const N: usize> ToolState<N> {
         qd: &SVector<f64, N>,
         qdd: &SVector<f64, N>,
     ) -> Self {
-        let frames = Chain::new(kinematics).frames(kinematics.bodies(), q);
-        let jacobian = frames.jacobian();
+        let bodies = kinematics.bodies();
+        let frames = kinematics.world_frames(q);
+        let jacobian = frames.jacobian(bodies);
         ToolState {
             jacobian,
             motion: ToolMotion {
-                rotation: Rotation3::from_matrix_unchecked(frames.tool_rotation),
+                rotation: Rotation3::from_matrix_unchecked(frames.tool.rotation),
                 twist: jacobian * qd,
-                acceleration: jacobian * qdd + frames.bias_acceleration(qd),
+                acceleration: jacobian * qdd + frames.bias_acceleration(bodies, qd),
             },
         }
     }

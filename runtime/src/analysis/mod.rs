@@ -49,7 +49,6 @@
 //! [`SampleError`]); the pure functions give finite results for finite input.
 #![warn(missing_docs)]
 
-mod chain;
 pub mod load;
 mod path;
 pub mod stats;

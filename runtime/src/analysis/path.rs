@@ -2,15 +2,14 @@
 //! Cartesian line, direct evaluation for a joint-space quintic, and the
 //! whole analysis loop (dynamics for several loads, statistics).
 
-use super::chain::{Frames, WristSplit};
 use super::load::{joint_torques_for_loads, Load, ToolMotion, ToolState};
 use super::stats::PathStatistics;
-use crate::kinematics::{Frame, IkError, Kinematics, SphericalWristIk};
+use crate::kinematics::{IkError, Kinematics, SphericalWristIk, WristSplit};
 use crate::trajectory::{CartesianLine, JointQuintic};
 use core::fmt;
 use nalgebra::{Rotation3, SVector, Vector3, Vector6};
 use robodyn_core::model::JointLimits;
-use robodyn_core::Dynamics;
+use robodyn_core::{Dynamics, Transform};
 
 /// The joint state at one time of a path. (Unlike
 /// [`crate::trajectory::JointSample`] it carries its time and no jerk.)
@@ -189,7 +188,7 @@ impl<'a> CartesianSampler<'a> {
         if !t.is_finite() {
             return Err(fail(IkError::NonFinite));
         }
-        let target = Frame { rotation: *c.rotation.matrix(), origin: c.position };
+        let target = Transform { rotation: *c.rotation.matrix(), translation: c.position };
         let solution = self.ik.solve_near_frame(&target, previous_q).map_err(fail)?;
         let q = solution.q;
         // Closed form: for this structure J is singular exactly at these.
@@ -203,18 +202,19 @@ impl<'a> CartesianSampler<'a> {
         let xd = Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z);
         let xdd = Vector6::new(a.x, a.y, a.z, wd.x, wd.y, wd.z);
 
-        let frames =
-            Frames::from_world(self.ik.kinematics().bodies(), &solution.frames, &solution.tool);
-        let jacobian = frames.jacobian();
+        let bodies = self.ik.kinematics().bodies();
+        let frames = &solution.frames;
+        let jacobian = frames.jacobian(bodies);
         let singular = || {
             fail(IkError::SingularJacobian {
                 smallest_singular_value: 0.0,
                 condition: f64::INFINITY,
             })
         };
-        let split = WristSplit::new(&frames, &solution.wrist_centre).ok_or_else(singular)?;
+        let split = WristSplit::new(frames, &solution.wrist_centre).ok_or_else(singular)?;
         let qd = split.solve(&xd).ok_or_else(singular)?;
-        let qdd = split.solve(&(xdd - frames.bias_acceleration(&qd))).ok_or_else(singular)?;
+        let qdd =
+            split.solve(&(xdd - frames.bias_acceleration(bodies, &qd))).ok_or_else(singular)?;
         let tool = ToolState {
             jacobian,
             motion: ToolMotion { rotation: c.rotation, twist: xd, acceleration: xdd },

@@ -36,11 +36,13 @@
 //! singularity instead of returning unbounded rates.
 
 use super::error::{IkError, Unsupported};
-use super::forward::{body_step, fixed_step, rx_rz, step, Frame, Kinematics};
-use super::jacobian::all_finite;
+use super::forward::{Kinematics, WorldFrames};
+use super::rates::all_finite;
 use core::f64::consts::PI;
 use nalgebra::{Isometry3, Matrix3, SVector, Vector3, Vector6};
 use robodyn_core::body::{BodyModel, JointMotion};
+use robodyn_core::frames::{rx_rz, Step};
+use robodyn_core::Transform;
 
 /// Angular structure checks (cosines and sines of twists).
 const ANGLE_TOL: f64 = 1e-9;
@@ -149,7 +151,7 @@ pub struct SingularityMeasures {
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Geometry {
     /// `(Rx(alpha'1) Tx(a'1))^-1`: frame 0 into the frame of axis 1
-    first_inverse: Frame,
+    first_inverse: Transform<f64>,
     d1: f64,
     /// `sin alpha'2` (±1)
     s2: f64,
@@ -170,8 +172,6 @@ struct Geometry {
     /// `Rx(alpha'4)^T`: body 3's axes into those of axis 4
     fixed4_transpose: Matrix3<f64>,
     offsets: [f64; 6],
-    /// the joints' `d`
-    ds: [f64; 6],
     /// a length scale of the arm, m
     scale: f64,
 }
@@ -183,9 +183,9 @@ pub struct SphericalWristIk {
     geometry: Geometry,
     tolerance: f64,
     /// frame 0 in the world, inverted
-    base_inverse: Frame,
+    base_inverse: Transform<f64>,
     /// the tool on body 6, inverted
-    tool_inverse: Frame,
+    tool_inverse: Transform<f64>,
 }
 
 /// A solution of [`SphericalWristIk::solve_near`] with the world frames
@@ -195,10 +195,8 @@ pub struct SphericalWristIk {
 pub(crate) struct NearSolution {
     /// the joint values, each unwrapped to within pi of the previous sample's
     pub(crate) q: SVector<f64, 6>,
-    /// body frames 1-6 in the world
-    pub(crate) frames: [Frame; 6],
-    /// the tool in the world
-    pub(crate) tool: Frame,
+    /// body frames 1-6 and the tool in the world
+    pub(crate) frames: WorldFrames<6>,
     /// the wrist centre in the world, where axes 4, 5 and 6 meet
     pub(crate) wrist_centre: Vector3<f64>,
 }
@@ -220,7 +218,7 @@ struct ArmSetup {
 /// An arm solution, its body steps 1-3 and the wrist rotation it leaves.
 struct ArmPose {
     q: [f64; 3],
-    steps: [Frame; 3],
+    steps: [Step<f64>; 3],
     /// `M = Rz(t4) Rx(a5) Rz(t5) Rx(a6) Rz(t6)`
     m: Matrix3<f64>,
 }
@@ -301,7 +299,7 @@ impl SphericalWristIk {
             return Err(Unsupported::NoElbow { upper_arm: libm::fabs(a3), forearm }.into());
         }
         let geometry = Geometry {
-            first_inverse: fixed_step(&bodies[0]).inverse(),
+            first_inverse: Step::fixed(&bodies[0]).transform().inverse(),
             d1: ds[0],
             s2: sign(bodies[1].sin_alpha),
             a2: bodies[1].a,
@@ -311,9 +309,8 @@ impl SphericalWristIk {
             forearm,
             phi: libm::atan2(w3.y, w3.x),
             wrist_in_6: wrist.in_frame_6,
-            fixed4_transpose: fixed_step(&bodies[3]).rotation.transpose(),
+            fixed4_transpose: Step::<f64>::fixed(&bodies[3]).rotation().transpose(),
             offsets,
-            ds,
             scale,
         };
         Ok(SphericalWristIk {
@@ -348,7 +345,7 @@ impl SphericalWristIk {
     /// The wrist centre of a tool pose, both in the world frame: where axes
     /// 4, 5 and 6 meet when the tool is at `pose`.
     pub fn wrist_centre(&self, pose: &Isometry3<f64>) -> Vector3<f64> {
-        Frame::from_isometry(pose).then(&self.tool_inverse).apply(&self.geometry.wrist_in_6)
+        Transform::from_isometry(pose).then(&self.tool_inverse).apply(&self.geometry.wrist_in_6)
     }
 
     /// All solutions of a tool pose (world frame), angles in `[-pi, pi]`,
@@ -356,7 +353,7 @@ impl SphericalWristIk {
     /// An error when the pose is out of reach (the smallest excess over the
     /// branches) or not finite.
     pub fn solve_all(&self, pose: &Isometry3<f64>) -> Result<IkSolutions, IkError> {
-        self.solve(&Frame::from_isometry(pose), None)
+        self.solve(&Transform::from_isometry(pose), None)
     }
 
     /// The solution that continues `previous` (the last sample of a path):
@@ -383,14 +380,14 @@ impl SphericalWristIk {
         pose: &Isometry3<f64>,
         previous: &SVector<f64, 6>,
     ) -> Result<SVector<f64, 6>, IkError> {
-        self.solve_near_frame(&Frame::from_isometry(pose), previous).map(|s| s.q)
+        self.solve_near_frame(&Transform::from_isometry(pose), previous).map(|s| s.q)
     }
 
     /// [`SphericalWristIk::solve_near`] for a tool pose as a frame, with the
     /// world frames of the solution.
     pub(crate) fn solve_near_frame(
         &self,
-        target: &Frame,
+        target: &Transform<f64>,
         previous: &SVector<f64, 6>,
     ) -> Result<NearSolution, IkError> {
         if !all_finite(previous.iter()) || !target.is_finite() {
@@ -421,8 +418,7 @@ impl SphericalWristIk {
             position_error: f64::INFINITY,
             rotation_error: f64::INFINITY,
         })?;
-        let (frames, tool) = self.kin.chain(&q);
-        Ok(self.near_solution(q, frames, tool))
+        Ok(self.near_solution(q, self.kin.world_frames(&q)))
     }
 
     /// The verified solution nearest to `previous` (see
@@ -435,7 +431,7 @@ impl SphericalWristIk {
         &self,
         p: &Vector3<f64>,
         r06: &Matrix3<f64>,
-        target: &Frame,
+        target: &Transform<f64>,
         previous: &SVector<f64, 6>,
     ) -> Option<NearSolution> {
         let g = &self.geometry;
@@ -478,13 +474,13 @@ impl SphericalWristIk {
                     if !better(distance, index, &best) {
                         continue;
                     }
-                    let (error, frames, tool) = self.check(&arm, &wrist, target);
+                    let (error, frames) = self.check(&arm, &wrist, target);
                     if verified(error) {
                         let q = SVector::<f64, 6>::from_fn(|i, _| {
                             let qi = if i < 3 { arm.q[i] } else { wrist.q[i - 3] };
                             unwrap_to(qi, previous[i])
                         });
-                        best = Some((distance, index, self.near_solution(q, frames, tool)));
+                        best = Some((distance, index, self.near_solution(q, frames)));
                     }
                 }
             }
@@ -492,9 +488,9 @@ impl SphericalWristIk {
         best.map(|(_, _, found)| found)
     }
 
-    fn near_solution(&self, q: SVector<f64, 6>, frames: [Frame; 6], tool: Frame) -> NearSolution {
-        let wrist_centre = frames[5].apply(&self.geometry.wrist_in_6);
-        NearSolution { q, frames, tool, wrist_centre }
+    fn near_solution(&self, q: SVector<f64, 6>, frames: WorldFrames<6>) -> NearSolution {
+        let wrist_centre = frames.bodies[5].apply(&self.geometry.wrist_in_6);
+        NearSolution { q, frames, wrist_centre }
     }
 
     /// The branch a configuration belongs to.
@@ -575,14 +571,14 @@ impl SphericalWristIk {
     }
 
     /// Body frame 6 in frame 0 for a tool pose in the world.
-    fn base_to_wrist(&self, target: &Frame) -> Frame {
+    fn base_to_wrist(&self, target: &Transform<f64>) -> Transform<f64> {
         self.base_inverse.then(target).then(&self.tool_inverse)
     }
 
     /// Every branch, each verified.
     fn solve(
         &self,
-        target: &Frame,
+        target: &Transform<f64>,
         hint: Option<&SVector<f64, 6>>,
     ) -> Result<IkSolutions, IkError> {
         if !target.is_finite() {
@@ -602,7 +598,7 @@ impl SphericalWristIk {
             for wrist_flipped in [false, true] {
                 let start = self.wrist_start(&shared, wrist_flipped, hint);
                 let wrist = self.wrist_finish(&arm.m, &start);
-                let (error, _, _) = self.check(&arm, &wrist, target);
+                let (error, _) = self.check(&arm, &wrist, target);
                 if verified(error) {
                     let [q1, q2, q3] = arm.q;
                     let [q4, q5, q6] = wrist.q;
@@ -746,8 +742,8 @@ impl SphericalWristIk {
     /// leaves for the rotation `r06` of body 6 in frame 0.
     fn arm_pose(&self, q: [f64; 3], r06: &Matrix3<f64>) -> ArmPose {
         let b = &self.kin.bodies;
-        let steps = [body_step(&b[0], q[0]), body_step(&b[1], q[1]), body_step(&b[2], q[2])];
-        let r03 = steps[0].rotation * steps[1].rotation * steps[2].rotation;
+        let steps = [0, 1, 2].map(|i| Step::new(&b[i], q[i]));
+        let r03 = steps[0].rotation() * steps[1].rotation() * steps[2].rotation();
         let m = self.geometry.fixed4_transpose * r03.transpose() * r06;
         ArmPose { q, steps, m }
     }
@@ -830,31 +826,30 @@ impl SphericalWristIk {
         &self,
         arm: &ArmPose,
         wrist: &Wrist,
-        target: &Frame,
-    ) -> ((f64, f64), [Frame; 6], Frame) {
+        target: &Transform<f64>,
+    ) -> ((f64, f64), WorldFrames<6>) {
         let b = &self.kin.bodies;
-        let ds = &self.geometry.ds;
         let (s6, c6) = libm::sincos(wrist.theta6);
-        let mut frames = [Frame::identity(); 6];
+        let mut bodies = [Transform::identity(); 6];
         let mut current = self.kin.base;
-        for (i, frame) in frames.iter_mut().enumerate() {
-            let local = match i {
+        for (i, frame) in bodies.iter_mut().enumerate() {
+            let step = match i {
                 0..=2 => arm.steps[i],
-                3 | 4 => step(&b[i], wrist.trig[i - 3].0, wrist.trig[i - 3].1, ds[i]),
-                _ => step(&b[5], c6, s6, ds[5]),
+                3 | 4 => Step::revolute(&b[i], wrist.trig[i - 3].1, wrist.trig[i - 3].0),
+                _ => Step::revolute(&b[5], s6, c6),
             };
-            current = current.then(&local);
+            current = current.then_step(&step);
             *frame = current;
         }
         let tool = current.then(&self.kin.tool);
-        let position = (tool.origin - target.origin).norm();
+        let position = (tool.translation - target.translation).norm();
         let rotation = (tool.rotation - target.rotation).amax();
         let error = if position.is_finite() && rotation.is_finite() {
             (position, rotation)
         } else {
             (f64::INFINITY, f64::INFINITY)
         };
-        (error, frames, tool)
+        (error, WorldFrames { bodies, tool })
     }
 }
 
@@ -887,10 +882,10 @@ fn wrist_centre(bodies: &[BodyModel; 6], scale: f64) -> Result<WristCentre, IkEr
     let mut centres = [(Vector3::zeros(), Vector3::zeros()); 2];
     let mut gap: f64 = 0.0;
     for (centre, q) in centres.iter_mut().zip([[0.4, 0.7, -0.3], [-1.9, 2.3, 1.1]]) {
-        let f4 = body_step(&bodies[3], q[0]);
-        let f5 = f4.then(&body_step(&bodies[4], q[1]));
-        let f6 = f5.then(&body_step(&bodies[5], q[2]));
-        let axis = |f: &Frame| (f.origin, f.rotation.column(2).into_owned());
+        let f4 = Step::new(&bodies[3], q[0]).transform();
+        let f5 = f4.then_step(&Step::new(&bodies[4], q[1]));
+        let f6 = f5.then_step(&Step::new(&bodies[5], q[2]));
+        let axis = |f: &Transform<f64>| (f.translation, f.rotation.column(2).into_owned());
         let (l4, l5, l6) = (axis(&f4), axis(&f5), axis(&f6));
         for (joint, (a, b)) in [(4, (l4, l5)), (5, (l5, l6))] {
             let cross = a.1.cross(&b.1).norm();

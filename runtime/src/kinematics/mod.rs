@@ -16,14 +16,17 @@
 //! ```
 //!
 //! Frames: the Jacobian's rows are the tool point's linear velocity, then
-//! the tool's angular velocity, both in world axes (see [`jacobian`]).
+//! the tool's angular velocity, both in world axes (see
+//! [`robodyn_core::kinematics`], where forward kinematics, the Jacobian and
+//! its derivative are written once over any scalar).
 
 mod error;
 mod forward;
 pub mod inverse;
-pub mod jacobian;
+mod rates;
 
 pub use error::{IkError, Unsupported};
-pub(crate) use forward::Frame;
 pub use forward::{Kinematics, DEFAULT_SINGULARITY_TOLERANCE};
 pub use inverse::{Branch, IkSolutions, SingularityMeasures, SphericalWristIk, VERIFY_TOLERANCE};
+pub(crate) use rates::WristSplit;
+pub use robodyn_core::kinematics::ToolKinematics;

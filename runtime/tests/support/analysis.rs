@@ -3,11 +3,12 @@
 
 use super::Rng;
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
-use robodyn::body::{build_bodies, gravity_in_base, BodyModel, RigidTransform};
+use robodyn::body::{build_bodies, gravity_in_base, BodyModel};
 use robodyn::kinematics::{Kinematics, SphericalWristIk};
 use robodyn::model::{Convention, Friction, Inertia, Joint, JointType, Link, Motor, Payload, Pose};
 use robodyn::nalgebra::{Isometry3, Matrix3, Rotation3, SVector, Vector3};
 use robodyn::NewtonEuler;
+use robodyn::Transform;
 
 pub fn inertia(xx: f64, yy: f64, zz: f64) -> Inertia {
     Inertia { xx, yy, zz, ..Inertia::default() }
@@ -208,7 +209,7 @@ pub fn build_with_payload<const N: usize>(
 ) -> Arm<N> {
     let mut bodies = [BodyModel::EMPTY; N];
     let tool_in_body = build_bodies(convention, joints, tool, payload, &mut bodies);
-    let base_transform = RigidTransform::from_pose(base);
+    let base_transform = Transform::from_pose(base);
     let gravity = gravity_in_base(&base_transform, GRAVITY);
     Arm {
         kinematics: Kinematics::new(bodies, &base_transform, &tool_in_body),

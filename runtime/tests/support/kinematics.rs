@@ -2,9 +2,10 @@
 //! `Kinematics` built from them.
 
 use core::f64::consts::FRAC_PI_2;
-use robodyn::body::{build_bodies, BodyModel, RigidTransform};
+use robodyn::body::{build_bodies, BodyModel};
 use robodyn::kinematics::Kinematics;
 use robodyn::model::{Convention, Joint, JointType, Payload, Pose};
+use robodyn::Transform;
 
 pub fn revolute(a: f64, alpha: f64, d: f64, offset: f64) -> Joint {
     Joint { joint_type: JointType::Revolute, a, alpha, d, offset, ..Joint::default() }
@@ -46,7 +47,7 @@ pub fn build<const N: usize>(
 ) -> Kinematics<N> {
     let mut bodies = [BodyModel::EMPTY; N];
     let tool_in_body = build_bodies(convention, joints, tool, &Payload::default(), &mut bodies);
-    Kinematics::new(bodies, &RigidTransform::from_pose(base), &tool_in_body)
+    Kinematics::new(bodies, &Transform::from_pose(base), &tool_in_body)
 }
 
 pub fn standard<const N: usize>(joints: &[Joint; N]) -> Kinematics<N> {
