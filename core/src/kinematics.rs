@@ -40,6 +40,21 @@ pub trait ToolKinematics<const N: usize> {
     /// The geometric Jacobian at `q` (rows `vx vy vz wx wy wz`, world axes,
     /// at the tool point).
     fn tool_jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, 6, N>;
+    /// `Jd(q, qd) qd`: the tool's acceleration at `qdd = 0` (`[a; wd]`,
+    /// world axes, `a` of the tool point), so that the tool's acceleration
+    /// is `J qdd + Jd qd`.
+    fn tool_bias_acceleration(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> Vector6<f64>;
+    /// The three at once (the pose as a rotation matrix and translation),
+    /// for callers that need them all (a path analysis, per sample); an
+    /// implementation may share their work.
+    fn tool_motion(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+    ) -> (Transform<f64>, SMatrix<f64, 6, N>, Vector6<f64>) {
+        let pose = Transform::from_isometry(&self.tool_pose(q));
+        (pose, self.tool_jacobian(q), self.tool_bias_acceleration(q, qd))
+    }
 }
 
 /// `[linear; angular]`.

@@ -5,9 +5,7 @@
 mod support;
 
 use core::f64::consts::FRAC_PI_2;
-use robodyn::analysis::{
-    joint_torques, joint_torques_at, joint_torques_for_loads, load_torques, Load, ToolState,
-};
+use robodyn::analysis::{joint_torques, joint_torques_at, load_torques, Load, ToolState};
 use robodyn::kinematics::Kinematics;
 use robodyn::model::{Convention, Joint, JointType, Payload, Pose};
 use robodyn::nalgebra::{SVector, Vector3};
@@ -255,16 +253,16 @@ fn one_dynamics_evaluation_serves_every_load() {
         let qdd = rng.vector::<6>(-5.0, 5.0);
         let g = &arm.gravity_world;
         let state = ToolState::new(&arm.kinematics, &q, &qd, &qdd);
-        let all = joint_torques_for_loads(&arm.dynamics, &state, &loads, g, &q, &qd, &qdd);
         let robot = arm.dynamics.inverse_dynamics(&q, &qd, &qdd);
-        for (load, tau) in loads.iter().zip(all.iter()) {
+        for load in &loads {
+            let tau = robot + load_torques(&state, load, g);
             let single = joint_torques(&arm.dynamics, &arm.kinematics, load, g, &q, &qd, &qdd);
             assert!((tau - single).amax() < 1e-12);
             let at = joint_torques_at(&arm.dynamics, &state, load, g, &q, &qd, &qdd);
             assert!((tau - at).amax() < 1e-12);
-            assert!((tau - (robot + load_torques(&state, load, g))).amax() < 1e-12);
         }
-        assert_eq!(all[0], robot, "no load, no change");
+        let none = robot + load_torques(&state, &Load::NONE, g);
+        assert_eq!(none, robot, "no load, no change");
     }
 }
 

@@ -7,7 +7,7 @@ mod support;
 use core::f64::consts::PI;
 use robodyn::analysis::*;
 use robodyn::kinematics::{IkError, SphericalWristIk};
-use robodyn::model::{Convention, Pose};
+use robodyn::model::{Convention, JointLimits, Pose};
 use robodyn::nalgebra::{Rotation3, SVector, Vector3};
 use robodyn::trajectory::{CartesianLine, JointQuintic, ProfileSpec};
 use robodyn::Dynamics;
@@ -38,6 +38,9 @@ fn table_2_loads() -> [Load; 3] {
     ]
 }
 
+const NO_LIMITS: [JointLimits; 6] =
+    [JointLimits { position: None, velocity: None, acceleration: None, effort: None }; 6];
+
 struct Scenario {
     arm: Arm<6>,
     ik: SphericalWristIk,
@@ -57,11 +60,12 @@ fn scenario() -> Scenario {
 fn the_joint_rates_reproduce_the_lines_own_velocity_and_acceleration() {
     let s = scenario();
     let kin = &s.arm.kinematics;
-    let analysis = PathAnalysis::new(&s.arm.dynamics, table_2_loads(), s.arm.gravity_world);
+    let analysis = PathAnalysis::new(&s.arm.dynamics, s.arm.gravity_world);
     let mut count = 0;
     let mut previous_t = -1.0;
+    let mut line = LineSampler::new(&s.line, &s.ik, &s.start);
     analysis
-        .run_cartesian(&s.line, &s.ik, &s.start, |point| {
+        .statistics(&mut line, table_2_loads(), NO_LIMITS, |point| {
             let (sample, c) = (point.sample, s.line.sample(point.sample.t));
             assert!(sample.t > previous_t);
             previous_t = sample.t;
@@ -82,7 +86,9 @@ fn the_joint_rates_reproduce_the_lines_own_velocity_and_acceleration() {
             let exact = ToolState::new(kin, q, qd, qdd);
             assert!((point.tool.motion.twist - exact.motion.twist).amax() < 1e-9);
             assert!((point.tool.motion.acceleration - exact.motion.acceleration).amax() < 1e-9);
-            for (load, tau) in table_2_loads().iter().zip(point.torques.iter()) {
+            for (load, case) in table_2_loads().iter().zip(point.cases) {
+                assert_eq!(&case.load, load);
+                let tau = case.torque;
                 let expected =
                     joint_torques(&s.arm.dynamics, kin, load, &s.arm.gravity_world, q, qd, qdd);
                 assert!((tau - expected).amax() < 1e-9, "t = {}", sample.t);
@@ -100,8 +106,9 @@ fn the_scenario_reproduces_the_kinematic_columns_of_table_2() {
     // shoulder-wrist line. Joints 1, 4, 6 match Table 2 exactly; 2, 3, 5 as
     // Table 1's geometry gives them.
     let s = scenario();
-    let analysis = PathAnalysis::new(&s.arm.dynamics, [Load::NONE], s.arm.gravity_world);
-    let [stats] = analysis.run_cartesian(&s.line, &s.ik, &s.start, |_| {}).unwrap();
+    let analysis = PathAnalysis::new(&s.arm.dynamics, s.arm.gravity_world);
+    let mut line = LineSampler::new(&s.line, &s.ik, &s.start);
+    let [stats] = analysis.statistics(&mut line, [Load::NONE], NO_LIMITS, |_| {}).unwrap();
     assert_eq!(stats.samples(), 2001);
     let joints = stats.joints();
     let velocity = joints.map(|j| j.max_velocity);
@@ -137,8 +144,9 @@ fn the_elbow_up_branch_does_not_reproduce_table_2() {
         .iter()
         .find(|(_, q)| (*q - s.start).amax() > 0.1 && !s.ik.branch_of(q).wrist_flipped)
         .expect("the other elbow");
-    let analysis = PathAnalysis::new(&s.arm.dynamics, [Load::NONE], s.arm.gravity_world);
-    let [stats] = analysis.run_cartesian(&s.line, &s.ik, up, |_| {}).unwrap();
+    let analysis = PathAnalysis::new(&s.arm.dynamics, s.arm.gravity_world);
+    let mut line = LineSampler::new(&s.line, &s.ik, up);
+    let [stats] = analysis.statistics(&mut line, [Load::NONE], NO_LIMITS, |_| {}).unwrap();
     let v = stats.joints().map(|j| j.max_velocity);
     assert!((v[0] - 0.540).abs() < 5e-4, "joint 1 is the same either way");
     assert!((v[2] - 0.429).abs() > 0.005 || (v[1] - 0.134).abs() > 0.005, "{v:?}");
@@ -152,8 +160,9 @@ fn the_paper_observations_hold_with_the_loads() {
     // energy values themselves depend on the paper's unpublished inertias.)
     let s = scenario();
     let loads = table_2_loads();
-    let analysis = PathAnalysis::new(&s.arm.dynamics, loads, s.arm.gravity_world);
-    let stats = analysis.run_cartesian(&s.line, &s.ik, &s.start, |_| {}).unwrap();
+    let analysis = PathAnalysis::new(&s.arm.dynamics, s.arm.gravity_world);
+    let mut line = LineSampler::new(&s.line, &s.ik, &s.start);
+    let stats = analysis.statistics(&mut line, loads, NO_LIMITS, |_| {}).unwrap();
     let table = stats.map(|st| st.joints());
     for (k, moment) in [(1, 5.0), (2, 10.0)] {
         let tau6 = table[k][5].max_torque;
@@ -201,9 +210,10 @@ fn the_printed_path_is_out_of_reach_with_the_base_at_the_origin() {
         "{message}"
     );
     // The whole analysis stops at the same sample with the same error.
-    let analysis = PathAnalysis::new(&arm.dynamics, [Load::NONE], arm.gravity_world);
+    let analysis = PathAnalysis::new(&arm.dynamics, arm.gravity_world);
     let mut seen = 0;
-    let run = analysis.run_cartesian(&line, &ik, &SVector::zeros(), |_| seen += 1);
+    let mut sampler = LineSampler::new(&line, &ik, &SVector::zeros());
+    let run = analysis.statistics(&mut sampler, [Load::NONE], NO_LIMITS, |_| seen += 1);
     assert_eq!(run.unwrap_err(), error);
     assert_eq!(seen, 0);
 }
@@ -233,12 +243,12 @@ fn a_singular_sample_is_an_error_with_its_time() {
 #[test]
 fn sampling_one_time_gives_what_the_analysis_sees() {
     let s = scenario();
-    let analysis =
-        PathAnalysis::new(&s.arm.dynamics, [Load::NONE], s.arm.gravity_world).with_samples(11);
+    let analysis = PathAnalysis::new(&s.arm.dynamics, s.arm.gravity_world).with_samples(11);
     let mut previous = s.start;
     let mut seen = 0;
+    let mut line = LineSampler::new(&s.line, &s.ik, &s.start);
     analysis
-        .run_cartesian(&s.line, &s.ik, &s.start, |point| {
+        .statistics(&mut line, [Load::NONE], NO_LIMITS, |point| {
             let t = analysis.sample_time(7.29, point.index);
             let alone = sample_cartesian(&s.line, &s.ik, t, &previous).unwrap();
             assert_eq!(&alone, point.sample);
@@ -266,14 +276,15 @@ fn a_joint_quintic_runs_through_the_same_analysis() {
     assert_eq!((s.t, s.q, s.qd, s.qdd), (0.7, direct.q, direct.qd, direct.qdd));
 
     let loads = [Load::NONE, Load::point_mass(2.0).with_tool_force(Vector3::new(0.0, 0.0, -5.0))];
-    let limits = [robodyn::model::JointLimits { velocity: Some(1.0), ..Default::default() }; 6];
-    let analysis = PathAnalysis::new(&arm.dynamics, loads, arm.gravity_world).with_limits(limits);
+    let limits = [JointLimits { velocity: Some(1.0), ..Default::default() }; 6];
+    let analysis = PathAnalysis::new(&arm.dynamics, arm.gravity_world);
     let mut last_energy = [SVector::<f64, 6>::zeros(); 2];
+    let mut sampler = JointPathSampler::new(&path, &arm.kinematics);
     let stats = analysis
-        .run_joint(&path, &arm.kinematics, |point| {
+        .statistics(&mut sampler, loads, limits, |point| {
             let sample = point.sample;
             let robot = arm.dynamics.inverse_dynamics(&sample.q, &sample.qd, &sample.qdd);
-            assert_eq!(point.torques[0], robot);
+            assert_eq!(point.cases[0].torque, robot);
             let loaded = joint_torques(
                 &arm.dynamics,
                 &arm.kinematics,
@@ -283,9 +294,9 @@ fn a_joint_quintic_runs_through_the_same_analysis() {
                 &sample.qd,
                 &sample.qdd,
             );
-            assert!((point.torques[1] - loaded).amax() < 1e-9);
-            for (k, st) in point.statistics.iter().enumerate() {
-                let e = st.cumulative_energy();
+            assert!((point.cases[1].torque - loaded).amax() < 1e-9);
+            for (k, case) in point.cases.iter().enumerate() {
+                let e = case.statistics.cumulative_energy();
                 assert!((e - last_energy[k]).min() >= 0.0);
                 last_energy[k] = e;
             }
@@ -309,12 +320,10 @@ fn a_joint_quintic_runs_through_the_same_analysis() {
 fn a_nan_in_a_load_stops_the_analysis_with_the_time() {
     let arm = seed_scenario_arm();
     let path = JointQuintic::rest_to_rest(&SVector::zeros(), &SVector::repeat(0.5), 1.0).unwrap();
-    let analysis = PathAnalysis::new(
-        &arm.dynamics,
-        [Load::NONE, Load::point_mass(f64::NAN)],
-        arm.gravity_world,
-    );
-    let error = analysis.run_joint(&path, &arm.kinematics, |_| {}).unwrap_err();
+    let analysis = PathAnalysis::new(&arm.dynamics, arm.gravity_world);
+    let loads = [Load::NONE, Load::point_mass(f64::NAN)];
+    let mut sampler = JointPathSampler::new(&path, &arm.kinematics);
+    let error = analysis.statistics(&mut sampler, loads, NO_LIMITS, |_| {}).unwrap_err();
     assert_eq!(error.t, 0.0);
     assert_eq!(error.reason, PathFailure::NonFiniteTorque { load: 1 });
     assert!(error.to_string().contains("non-finite joint torque with load 1"), "{error}");

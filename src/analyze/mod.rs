@@ -32,11 +32,11 @@ pub mod scenario;
 use bundled::BundledRobot;
 use output::Recorder;
 use progress::Progress;
-use robodyn::analysis::{PathError, PathFailure};
-use robodyn::kinematics::{IkError, Kinematics, SphericalWristIk};
+use robodyn::analysis::{JointPathSampler, LineSampler, PathError, PathFailure};
+use robodyn::kinematics::{IkError, Kinematics, SphericalWristIk, ToolKinematics};
 use robodyn::model::JointLimits;
 use robodyn::nalgebra::{Rotation3, SVector, Vector3};
-use robodyn::trajectory::{CartesianLine, Profile};
+use robodyn::trajectory::{CartesianLine, JointLine, Profile, ProfileSpec};
 use robodyn::{Dynamics, NewtonEuler, Pose, Robot};
 use run::{Context, JointPath, LoadResult, RunError};
 use scenario::{Elbow, PathSpec, RobotResolver, RobotSource, Scenario};
@@ -139,8 +139,8 @@ pub fn analyze(scenario: Option<&Path>, json: bool, out: Option<&Path>) -> Resul
         recorder: recorder.as_mut(),
         progress: &mut progress,
     };
-    let results =
-        execute(&robot, &solver, &motion, ctx).map_err(|e| run_error(&scenario, &robot, e))?;
+    let results = execute(&robot, &solver, &motion, scenario.profile.spec, ctx)
+        .map_err(|e| run_error(&scenario, &robot, e))?;
     drop(progress);
     report::check_finite(&results)?;
 
@@ -277,7 +277,7 @@ fn build_motion(s: &Scenario, robot: &Robot) -> Result<Motion, String> {
                     .to_string());
             }
             let profile = Profile::new(travel, s.profile.spec).map_err(|err| e(&err))?;
-            Ok(Motion::Joint(JointPath { from: from.clone(), delta, profile }))
+            Ok(Motion::Joint(JointPath { from: from.clone(), to: to.clone(), profile }))
         }
     }
 }
@@ -400,17 +400,22 @@ fn line_with<D: Dynamics<6>>(
     start: SVector<f64, 6>,
     ctx: Context<'_>,
 ) -> Result<Vec<LoadResult>, Failure> {
-    Ok(run::run_line(dynamics, ik, line, start, ctx)?)
+    Ok(run::run(dynamics, &mut LineSampler::new(line, ik, &start), ctx)?)
 }
 
-fn joint_with<const N: usize, D: Dynamics<N>>(
+/// A joint path on generated dynamics and kinematics (`robot` implements
+/// both) or on the generic ones.
+fn joint_with<const N: usize, D: Dynamics<N>, K: ToolKinematics<N>>(
     dynamics: &D,
-    robot: &Robot,
+    kinematics: &K,
     path: &JointPath,
+    spec: ProfileSpec,
     ctx: Context<'_>,
 ) -> Result<Vec<LoadResult>, Failure> {
-    let kin = kinematics::<N>(robot)?;
-    Ok(run::run_joint(dynamics, &kin, path, ctx)?)
+    let end = |v: &[f64]| SVector::<f64, N>::from_fn(|i, _| v.get(i).copied().unwrap_or(0.0));
+    let line = JointLine::new(&end(&path.from), &end(&path.to), spec)
+        .map_err(|e| Failure::AtPath(e.to_string()))?;
+    Ok(run::run(dynamics, &mut JointPathSampler::new(&line, kinematics), ctx)?)
 }
 
 /// Runs the motion with the chosen dynamics: the joint count is dispatched
@@ -419,6 +424,7 @@ fn execute(
     robot: &Robot,
     solver: &Solver,
     motion: &Motion,
+    spec: ProfileSpec,
     ctx: Context<'_>,
 ) -> Result<Vec<LoadResult>, Failure> {
     let generated = match solver {
@@ -443,7 +449,8 @@ fn execute(
                 ($($name:literal => $ty:ident, $n:literal;)*) => {
                     match generated {
                         $(Some($name) if robot.dof() == $n => {
-                            return joint_with::<$n, _>(&bundled::$ty, robot, path, ctx)
+                            let kin = kinematics::<$n>(robot)?;
+                            return joint_with::<$n, _, _>(&bundled::$ty, &kin, path, spec, ctx)
                         })*
                         _ => {}
                     }
@@ -461,7 +468,10 @@ fn execute(
             macro_rules! by_dof {
                 ($($n:literal)*) => {
                     match robot.dof() {
-                        $($n => joint_with::<$n, _>(&generic::<$n>(robot)?, robot, path, ctx),)*
+                        $($n => {
+                            let kin = kinematics::<$n>(robot)?;
+                            joint_with::<$n, _, _>(&generic::<$n>(robot)?, &kin, path, spec, ctx)
+                        })*
                         n => Err(Failure::Message(format!(
                             "the robot `{}` has {n} joints; analyze runs 1 to {MAX_JOINTS}",
                             robot.name

@@ -228,11 +228,10 @@ impl Report<'_> {
             Motion::Joint(p) => {
                 let list =
                     |v: &[f64]| v.iter().map(|x| format!("{x:.4}")).collect::<Vec<_>>().join(", ");
-                let to: Vec<f64> = p.from.iter().zip(&p.delta).map(|(a, d)| a + d).collect();
                 format!(
                     "joint space from [{}]\n           to   [{}] ({})",
                     list(&p.from),
-                    list(&to),
+                    list(&p.to),
                     self.unit("rad", "m")
                 )
             }
@@ -444,10 +443,7 @@ impl Report<'_> {
                     "elbow": match elbow { Elbow::Down => "down", Elbow::Up => "up" },
                 })
             }
-            Motion::Joint(jp) => {
-                let to: Vec<f64> = jp.from.iter().zip(&jp.delta).map(|(a, d)| a + d).collect();
-                json!({"kind": "joint", "from": jp.from, "to": to})
-            }
+            Motion::Joint(jp) => json!({"kind": "joint", "from": jp.from, "to": jp.to}),
         };
         let loads: Vec<Value> = self
             .scenario

@@ -1,24 +1,16 @@
-//! The sampling loop: joint states along the path, the robot's dynamics
-//! once per sample, each load's torques, statistics per load, and (with
-//! `--out`) the time series.
-//!
-//! Built from the runtime's pieces ([`robodyn::analysis`]):
-//! [`sample_cartesian_with_tool`] for a line, [`ToolState::new`] for a joint
-//! path, [`load_torques`] per load and [`PathStatistics`]. The runtime's own
-//! loop, [`robodyn::analysis::PathAnalysis`], fixes the number of loads at
-//! compile time and runs joint paths as single quintics only; a scenario has
-//! any number of loads and any profile, so the loop is here.
+//! What the CLI adds to the runtime's analysis loop
+//! ([`robodyn::analysis::PathAnalysis`]): the scenario's loads as
+//! [`LoadCase`]s, an observer that feeds the `--out` recorder and the
+//! progress bar, and the results as the report wants them.
 
 use super::output::Recorder;
 use super::progress::Progress;
 use robodyn::analysis::{
-    load_torques, sample_cartesian_with_tool, JointSample, JointStatistics, LimitViolation, Load,
-    PathError, PathFailure, PathStatistics, ToolState,
+    JointStatistics, LimitViolation, Load, LoadCase, PathAnalysis, PathError, PathSampler,
 };
-use robodyn::kinematics::{Kinematics, SphericalWristIk};
 use robodyn::model::JointLimits;
-use robodyn::nalgebra::{Isometry3, SVector, Vector3};
-use robodyn::trajectory::{CartesianLine, Profile};
+use robodyn::nalgebra::Vector3;
+use robodyn::trajectory::Profile;
 use robodyn::Dynamics;
 
 /// What one load gave over the whole path.
@@ -54,117 +46,64 @@ pub struct Context<'a> {
     pub progress: &'a mut Progress,
 }
 
-/// The time of sample `k` of `samples` over `duration`: evenly spaced,
-/// first exactly 0, last exactly `duration`.
-pub fn sample_time(duration: f64, samples: usize, k: usize) -> f64 {
-    if samples <= 1 || k == 0 {
-        0.0
-    } else if k + 1 >= samples {
-        duration
-    } else {
-        duration * k as f64 / (samples - 1) as f64
-    }
-}
-
-/// A joint-space path: every joint from `from` to `from + delta`, in
-/// proportion, along `profile` (over the largest travel).
+/// A joint-space path as the scenario gives it: every joint from `from`
+/// to `to`, in proportion, along `profile` (over the largest travel; run
+/// as [`robodyn::trajectory::JointLine`]).
 #[derive(Clone, Debug)]
 pub struct JointPath {
     pub from: Vec<f64>,
-    pub delta: Vec<f64>,
+    pub to: Vec<f64>,
     pub profile: Profile,
 }
 
-impl JointPath {
-    fn sample<const N: usize>(&self, t: f64) -> JointSample<N> {
-        let p = self.profile.sample(t);
-        let l = self.profile.length();
-        let (sigma, sigma_dot, sigma_ddot) = (p.s / l, p.s_dot / l, p.s_ddot / l);
-        let from = SVector::<f64, N>::from_fn(|i, _| self.from.get(i).copied().unwrap_or(0.0));
-        let delta = SVector::<f64, N>::from_fn(|i, _| self.delta.get(i).copied().unwrap_or(0.0));
-        JointSample { t, q: from + delta * sigma, qd: delta * sigma_dot, qdd: delta * sigma_ddot }
-    }
-}
-
-/// Runs a Cartesian line from `start` (a configuration on the wanted branch
-/// at the first pose).
-pub fn run_line<D: Dynamics<6>>(
+/// Runs `path` with `dynamics` through [`PathAnalysis`].
+pub fn run<const N: usize, D: Dynamics<N>, P: PathSampler<N>>(
     dynamics: &D,
-    ik: &SphericalWristIk,
-    line: &CartesianLine,
-    start: SVector<f64, 6>,
+    path: &mut P,
     ctx: Context<'_>,
 ) -> Result<Vec<LoadResult>, RunError> {
-    let mut previous = start;
-    let duration = line.duration();
-    run_core(dynamics, ik.kinematics(), duration, ctx, |t| {
-        let (sample, tool) = sample_cartesian_with_tool(line, ik, t, &previous)?;
-        previous = sample.q;
-        Ok((sample, tool))
-    })
-}
-
-/// Runs a joint-space path.
-pub fn run_joint<const N: usize, D: Dynamics<N>>(
-    dynamics: &D,
-    kinematics: &Kinematics<N>,
-    path: &JointPath,
-    ctx: Context<'_>,
-) -> Result<Vec<LoadResult>, RunError> {
-    run_core(dynamics, kinematics, path.profile.duration(), ctx, |t| {
-        let sample = path.sample::<N>(t);
-        Ok((sample, ToolState::new(kinematics, &sample.q, &sample.qd, &sample.qdd)))
-    })
-}
-
-fn run_core<const N: usize, D: Dynamics<N>, S>(
-    dynamics: &D,
-    kinematics: &Kinematics<N>,
-    duration: f64,
-    mut ctx: Context<'_>,
-    mut sampler: S,
-) -> Result<Vec<LoadResult>, RunError>
-where
-    S: FnMut(f64) -> Result<(JointSample<N>, ToolState<N>), PathError>,
-{
     let mut limits = [JointLimits::default(); N];
     for (l, given) in limits.iter_mut().zip(ctx.limits) {
         *l = *given;
     }
-    let mut statistics = vec![PathStatistics::<N>::with_limits(limits); ctx.loads.len()];
-    let g = ctx.gravity_world;
-    for k in 0..ctx.samples {
-        let t = sample_time(duration, ctx.samples, k);
-        let (s, tool) = sampler(t)?;
-        let robot_tau = dynamics.inverse_dynamics(&s.q, &s.qd, &s.qdd);
-        let mut recorder = ctx.recorder.as_deref_mut();
-        if let Some(rec) = recorder.as_deref_mut() {
-            let position = kinematics.forward(&s.q).translation.vector;
-            rec.kinematics(k, t, &position, s.q.as_slice(), s.qd.as_slice(), s.qdd.as_slice())
-                .map_err(RunError::Output)?;
+    let mut cases: Vec<LoadCase<N>> =
+        ctx.loads.iter().map(|load| LoadCase::with_limits(*load, limits)).collect();
+    let analysis = PathAnalysis::new(dynamics, ctx.gravity_world).with_samples(ctx.samples);
+    let mut recorder = ctx.recorder;
+    let progress = ctx.progress;
+    // The first write error; the rest of the run is not written.
+    let mut output_error: Option<String> = None;
+    analysis.run(path, &mut cases, |point| {
+        if let (Some(rec), None) = (recorder.as_deref_mut(), &output_error) {
+            let s = point.sample;
+            let written = rec
+                .kinematics(
+                    point.index,
+                    s.t,
+                    &point.tool.motion.position,
+                    s.q.as_slice(),
+                    s.qd.as_slice(),
+                    s.qdd.as_slice(),
+                )
+                .and_then(|()| {
+                    point.cases.iter().enumerate().try_for_each(|(i, case)| {
+                        let energy = case.statistics.cumulative_energy();
+                        rec.load_row(i, case.torque.as_slice(), energy.as_slice())
+                    })
+                });
+            output_error = written.err();
         }
-        for (i, (load, stats)) in ctx.loads.iter().zip(statistics.iter_mut()).enumerate() {
-            let tau = robot_tau + load_torques(&tool, load, &g);
-            stats.push(t, &s.q, &s.qd, &s.qdd, &tau).map_err(|_| {
-                let pose: Isometry3<f64> = kinematics.forward(&s.q);
-                let (r, p, y) = pose.rotation.euler_angles();
-                PathError {
-                    t,
-                    position: pose.translation.vector,
-                    rpy: [r, p, y],
-                    reason: PathFailure::NonFiniteTorque { load: i },
-                }
-            })?;
-            if let Some(rec) = recorder.as_deref_mut() {
-                rec.load_row(i, tau.as_slice(), stats.cumulative_energy().as_slice())
-                    .map_err(RunError::Output)?;
-            }
-        }
-        ctx.progress.tick(k + 1);
+        progress.tick(point.index + 1);
+    })?;
+    progress.finish();
+    if let Some(e) = output_error {
+        return Err(RunError::Output(e));
     }
-    ctx.progress.finish();
-    Ok(statistics
+    Ok(cases
         .iter()
-        .map(|s| LoadResult { joints: s.joints().to_vec(), violations: s.violations().collect() })
+        .map(|c| LoadResult {
+            joints: c.statistics.joints().to_vec(),
+            violations: c.statistics.violations().collect(),
+        })
         .collect())
 }

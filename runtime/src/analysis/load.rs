@@ -14,7 +14,7 @@
 //! tau = tau_robot(q, qd, qdd) - J(q)^T w
 //! ```
 //!
-//! with `J` the geometric Jacobian of [`Kinematics::jacobian`] (rows
+//! with `J` the geometric Jacobian of [`ToolKinematics::tool_jacobian`] (rows
 //! `vx vy vz wx wy wz`, world axes, at the tool point). This is the reference
 //! data's `tau_wrench = tau - J_tool^T w` (there with `w` in tool axes, which
 //! [`Load`] also uses for its inputs).
@@ -49,7 +49,7 @@
 //! motion enters, so one [`ToolState`] per sample serves any number of loads
 //! ([`load_torques`], [`joint_torques_for_loads`]).
 
-use crate::kinematics::Kinematics;
+use crate::kinematics::ToolKinematics;
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3, Vector6};
 use robodyn_core::model::{Inertia, Link};
 use robodyn_core::Dynamics;
@@ -173,6 +173,8 @@ fn inertia_matrix(i: &Inertia) -> Matrix3<f64> {
 /// How the tool moves at one instant, world frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ToolMotion {
+    /// the tool point in the world, m
+    pub position: Vector3<f64>,
     /// the tool frame's rotation in the world (its columns are the tool's
     /// x, y, z axes in world coordinates)
     pub rotation: Rotation3<f64>,
@@ -184,9 +186,9 @@ pub struct ToolMotion {
 }
 
 impl ToolMotion {
-    /// At rest with rotation `rotation`.
-    pub fn at_rest(rotation: Rotation3<f64>) -> Self {
-        ToolMotion { rotation, twist: Vector6::zeros(), acceleration: Vector6::zeros() }
+    /// At rest at `position` with rotation `rotation`.
+    pub fn at_rest(position: Vector3<f64>, rotation: Rotation3<f64>) -> Self {
+        ToolMotion { position, rotation, twist: Vector6::zeros(), acceleration: Vector6::zeros() }
     }
 
     /// Tool point velocity, m/s.
@@ -223,23 +225,24 @@ pub struct ToolState<const N: usize> {
 }
 
 impl<const N: usize> ToolState<N> {
-    /// From the kinematics at `(q, qd, qdd)`, in one forward pass: `J`, the
-    /// tool's rotation, twist `J qd` and acceleration `J qdd + Jd qd`.
-    pub fn new(
-        kinematics: &Kinematics<N>,
+    /// From the tool kinematics at `(q, qd, qdd)` (generated, or the
+    /// generic [`crate::kinematics::Kinematics`], which does it in one
+    /// forward pass): `J`, the
+    /// tool's pose, twist `J qd` and acceleration `J qdd + Jd qd`.
+    pub fn new<K: ToolKinematics<N> + ?Sized>(
+        kinematics: &K,
         q: &SVector<f64, N>,
         qd: &SVector<f64, N>,
         qdd: &SVector<f64, N>,
     ) -> Self {
-        let bodies = kinematics.bodies();
-        let frames = kinematics.world_frames(q);
-        let jacobian = frames.jacobian(bodies);
+        let (pose, jacobian, bias) = kinematics.tool_motion(q, qd);
         ToolState {
             jacobian,
             motion: ToolMotion {
-                rotation: Rotation3::from_matrix_unchecked(frames.tool.rotation),
+                position: pose.translation,
+                rotation: Rotation3::from_matrix_unchecked(pose.rotation),
                 twist: jacobian * qd,
-                acceleration: jacobian * qdd + frames.bias_acceleration(bodies, qd),
+                acceleration: jacobian * qdd + bias,
             },
         }
     }
@@ -263,9 +266,9 @@ pub fn load_torques<const N: usize>(
 /// `gravity_world` is the gravity the payload feels, in world axes; it should
 /// be the gravity `dynamics` was built with (rotated to the world). Finite
 /// inputs give finite torques.
-pub fn joint_torques<const N: usize, D: Dynamics<N>>(
+pub fn joint_torques<const N: usize, D: Dynamics<N>, K: ToolKinematics<N>>(
     dynamics: &D,
-    kinematics: &Kinematics<N>,
+    kinematics: &K,
     load: &Load,
     gravity_world: &Vector3<f64>,
     q: &SVector<f64, N>,
@@ -288,25 +291,4 @@ pub fn joint_torques_at<const N: usize, D: Dynamics<N>>(
     qdd: &SVector<f64, N>,
 ) -> SVector<f64, N> {
     dynamics.inverse_dynamics(q, qd, qdd) + load_torques(tool, load, gravity_world)
-}
-
-/// The joint torques for each of `loads` at one sample: the robot's
-/// dynamics once, plus [`load_torques`] per load.
-pub fn joint_torques_for_loads<const N: usize, const K: usize, D: Dynamics<N>>(
-    dynamics: &D,
-    tool: &ToolState<N>,
-    loads: &[Load; K],
-    gravity_world: &Vector3<f64>,
-    q: &SVector<f64, N>,
-    qd: &SVector<f64, N>,
-    qdd: &SVector<f64, N>,
-) -> [SVector<f64, N>; K] {
-    let robot = dynamics.inverse_dynamics(q, qd, qdd);
-    let mut out = [robot; K];
-    for (tau, load) in out.iter_mut().zip(loads.iter()) {
-        if !load.is_none() {
-            *tau += load_torques(tool, load, gravity_world);
-        }
-    }
-    out
 }

@@ -6,14 +6,16 @@
 //! ```text
 //! Load { payload, tool_force, tool_moment }   what the robot carries / is pushed by
 //! joint_torques(dyn, kin, load, g, q, qd, qdd) = tau_robot - J^T w_load
-//! ToolState::new(kin, q, qd, qdd)             J, tool rotation, twist, acceleration
+//! ToolState::new(kin, q, qd, qdd)             J, tool pose, twist, acceleration
 //! load_torques(tool, load, g)                 -J^T w_load, per load, no dynamics
 //! sample_cartesian(line, ik, t, previous_q)   IK + qd = J^-1 xd, qdd = J^-1 (xdd - Jd qd)
 //! CartesianSampler::new(ik).sample(..)        the same, with the ToolState, for many samples
-//! sample_joint(quintic, t)
+//! sample_joint(trajectory, t)
+//! PathSampler: LineSampler (a line, IK),      the samples of a path, in time order
+//!   JointPathSampler (a joint trajectory)
 //! PathStatistics<N>::push(t, q, qd, qdd, tau) max |qd|, |qdd|, |tau|, RMS tau,
 //!                                             peak |P|, ∫|P| dt, limit violations
-//! PathAnalysis::new(dyn, [loads; K], g)       the whole loop: .run_cartesian / .run_joint
+//! PathAnalysis::new(dyn, g).run(path, cases)  the whole loop, any number of LoadCases
 //! ```
 //!
 //! # Sign conventions
@@ -38,12 +40,6 @@
 //! `J` and, after `qd = J^-1 xd`, `Jd qd`; `J` is solved by its block
 //! structure at the wrist centre), so the loads need no further kinematics.
 //!
-//! Measured in release on the development machine (2 cores, shared), the
-//! seed paper's scenario with three loads (2,001 samples) takes about
-//! 2.1 ms (`cargo bench --bench analysis`): `solve_near` 0.95 ms (one branch
-//! verified per sample), the rest of the sampling 0.5 ms, dynamics, load
-//! torques and statistics 0.6 ms.
-//!
 //! Everything is allocation-free and `no_std`; nothing panics. Non-finite
 //! inputs are errors where there is an error channel ([`PathError`],
 //! [`SampleError`]); the pure functions give finite results for finite input.
@@ -51,14 +47,13 @@
 
 pub mod load;
 mod path;
+mod run;
 pub mod stats;
 
-pub use load::{
-    joint_torques, joint_torques_at, joint_torques_for_loads, load_torques, Load, ToolMotion,
-    ToolState,
-};
+pub use load::{joint_torques, joint_torques_at, load_torques, Load, ToolMotion, ToolState};
 pub use path::{
-    sample_cartesian, sample_cartesian_with_tool, sample_joint, CartesianSampler, JointSample,
-    PathAnalysis, PathError, PathFailure, PathPoint,
+    sample_cartesian, sample_cartesian_with_tool, sample_joint, CartesianSampler, JointPathSampler,
+    JointSample, LineSampler, PathError, PathFailure, PathSampler,
 };
+pub use run::{LoadCase, PathAnalysis, PathPoint};
 pub use stats::{JointStatistics, LimitKind, LimitViolation, PathStatistics, SampleError};

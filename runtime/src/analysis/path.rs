@@ -1,15 +1,14 @@
-//! Joint states along a path: inverse kinematics and joint rates for a
-//! Cartesian line, direct evaluation for a joint-space quintic, and the
-//! whole analysis loop (dynamics for several loads, statistics).
+//! Joint states along a path, one sample at a time ([`PathSampler`]):
+//! inverse kinematics and joint rates for a Cartesian line
+//! ([`LineSampler`]), direct evaluation for a joint-space trajectory
+//! ([`JointPathSampler`]), each with the tool's kinematics for the loads.
 
-use super::load::{joint_torques_for_loads, Load, ToolMotion, ToolState};
-use super::stats::PathStatistics;
-use crate::kinematics::{IkError, Kinematics, SphericalWristIk, WristSplit};
-use crate::trajectory::{CartesianLine, JointQuintic};
+use super::load::{ToolMotion, ToolState};
+use crate::kinematics::{IkError, SphericalWristIk, ToolKinematics, WristSplit};
+use crate::trajectory::{CartesianLine, JointTrajectory};
 use core::fmt;
 use nalgebra::{Rotation3, SVector, Vector3, Vector6};
-use robodyn_core::model::JointLimits;
-use robodyn_core::{Dynamics, Transform};
+use robodyn_core::Transform;
 
 /// The joint state at one time of a path. (Unlike
 /// [`crate::trajectory::JointSample`] it carries its time and no jerk.)
@@ -88,7 +87,7 @@ impl PathError {
 }
 
 /// Roll, pitch, yaw of a rotation, rad.
-fn rpy(rotation: &Rotation3<f64>) -> [f64; 3] {
+pub(crate) fn rpy(rotation: &Rotation3<f64>) -> [f64; 3] {
     let (r, p, y) = rotation.euler_angles();
     [r, p, y]
 }
@@ -217,204 +216,100 @@ impl<'a> CartesianSampler<'a> {
             split.solve(&(xdd - frames.bias_acceleration(bodies, &qd))).ok_or_else(singular)?;
         let tool = ToolState {
             jacobian,
-            motion: ToolMotion { rotation: c.rotation, twist: xd, acceleration: xdd },
+            motion: ToolMotion {
+                // Where the solved joints put the tool (the commanded pose to
+                // within the inverse kinematics' check).
+                position: frames.tool.translation,
+                rotation: c.rotation,
+                twist: xd,
+                acceleration: xdd,
+            },
         };
         Ok((JointSample { t, q, qd, qdd }, tool))
     }
 }
 
-/// The joint state of a joint-space quintic at `t` (clamped into its
-/// `[0, T]`; the sample keeps `t` as given).
-pub fn sample_joint<const N: usize>(path: &JointQuintic<N>, t: f64) -> JointSample<N> {
-    let s = path.sample(t);
-    JointSample { t, q: s.q, qd: s.qd, qdd: s.qdd }
+/// A path the analysis samples: the joint state and the tool's kinematics
+/// at each time, asked for in increasing time order (a sampler may continue
+/// from its previous sample, as the inverse kinematics of a line does).
+pub trait PathSampler<const N: usize> {
+    /// `T`, s: the samples run from 0 to `T`.
+    fn duration(&self) -> f64;
+    /// The joint state and tool state at `t`, or why there is none.
+    fn sample(&mut self, t: f64) -> Result<(JointSample<N>, ToolState<N>), PathError>;
 }
 
-/// 2,001 samples, as the seed paper's scenario.
-const DEFAULT_SAMPLES: usize = 2001;
-
-/// One sample of an analysis run, as the observer of
-/// [`PathAnalysis::run_cartesian`] and [`PathAnalysis::run_joint`] sees it,
-/// after the statistics took it in.
+/// A Cartesian line through closed-form inverse kinematics
+/// ([`CartesianSampler`]), each sample continuing the previous one from a
+/// start configuration that picks the branch (shoulder, elbow, wrist).
 #[derive(Clone, Copy, Debug)]
-pub struct PathPoint<'s, const N: usize, const K: usize> {
-    /// 0-based sample number
-    pub index: usize,
-    /// the joint state
-    pub sample: &'s JointSample<N>,
-    /// the sample's kinematics
-    pub tool: &'s ToolState<N>,
-    /// the joint torques for each load, in the analysis' order
-    pub torques: &'s [SVector<f64, N>; K],
-    /// the statistics per load so far (this sample included): read
-    /// `cumulative_energy()` here for a time series
-    pub statistics: &'s [PathStatistics<N>; K],
+pub struct LineSampler<'a> {
+    sampler: CartesianSampler<'a>,
+    line: &'a CartesianLine,
+    previous: SVector<f64, 6>,
 }
 
-/// A whole path analysis: sample a path at evenly spaced times, solve the
-/// joint states, the robot's dynamics once per sample, the torques of each
-/// of `K` loads (`tau_robot - J^T w_load`, see [`super::load`]) and
-/// [`PathStatistics`] per load.
-pub struct PathAnalysis<'d, D, const N: usize, const K: usize> {
-    /// the robot's dynamics
-    pub dynamics: &'d D,
-    /// the loads, each giving its own statistics
-    pub loads: [Load; K],
-    /// world-frame gravity the payloads feel, m/s² (the robot's, rotated to the world)
-    pub gravity_world: Vector3<f64>,
-    /// bounds checked per joint
-    pub limits: [JointLimits; N],
-    /// number of samples, first at `t = 0`, last at `t = T` (one sample: `t = 0` only)
-    pub samples: usize,
-}
-
-impl<'d, D: Dynamics<N>, const N: usize, const K: usize> PathAnalysis<'d, D, N, K> {
-    /// The default sample count, 2,001.
-    pub const DEFAULT_SAMPLES: usize = DEFAULT_SAMPLES;
-
-    /// [`PathAnalysis::DEFAULT_SAMPLES`] samples, no limits checked.
-    pub fn new(dynamics: &'d D, loads: [Load; K], gravity_world: Vector3<f64>) -> Self {
-        PathAnalysis {
-            dynamics,
-            loads,
-            gravity_world,
-            limits: [JointLimits::default(); N],
-            samples: DEFAULT_SAMPLES,
-        }
-    }
-
-    /// With another sample count.
-    pub fn with_samples(mut self, samples: usize) -> Self {
-        self.samples = samples;
-        self
-    }
-
-    /// Checking `limits`.
-    pub fn with_limits(mut self, limits: [JointLimits; N]) -> Self {
-        self.limits = limits;
-        self
-    }
-
-    /// The time of sample `k` over `duration`: `duration k / (samples - 1)`,
-    /// the last exactly `duration`.
-    pub fn sample_time(&self, duration: f64, k: usize) -> f64 {
-        if self.samples <= 1 || k == 0 {
-            0.0
-        } else if k + 1 >= self.samples {
-            duration
-        } else {
-            duration * k as f64 / (self.samples - 1) as f64
-        }
-    }
-
-    fn empty_statistics(&self) -> [PathStatistics<N>; K] {
-        [PathStatistics::with_limits(self.limits); K]
-    }
-
-    /// The torques for every load at one sample, pushed into `statistics`.
-    fn evaluate(
-        &self,
-        sample: &JointSample<N>,
-        tool: &ToolState<N>,
-        statistics: &mut [PathStatistics<N>; K],
-    ) -> Result<[SVector<f64, N>; K], PathFailure> {
-        let s = sample;
-        let torques = joint_torques_for_loads(
-            self.dynamics,
-            tool,
-            &self.loads,
-            &self.gravity_world,
-            &s.q,
-            &s.qd,
-            &s.qdd,
-        );
-        for (load, (stats, tau)) in statistics.iter_mut().zip(torques.iter()).enumerate() {
-            // The joint state is finite (the sampler checked it), so only the
-            // torque can be rejected.
-            stats
-                .push(s.t, &s.q, &s.qd, &s.qdd, tau)
-                .map_err(|_| PathFailure::NonFiniteTorque { load })?;
-        }
-        Ok(torques)
-    }
-
-    /// Runs a joint-space quintic; `kinematics` gives the Jacobian and tool
-    /// motion for the loads. `observe` sees every sample after the
-    /// statistics took it in. The only possible error is a non-finite torque
-    /// (from a NaN in the model or a load).
-    pub fn run_joint<F>(
-        &self,
-        path: &JointQuintic<N>,
-        kinematics: &Kinematics<N>,
-        mut observe: F,
-    ) -> Result<[PathStatistics<N>; K], PathError>
-    where
-        F: FnMut(&PathPoint<'_, N, K>),
-    {
-        let mut statistics = self.empty_statistics();
-        for index in 0..self.samples {
-            let sample = sample_joint(path, self.sample_time(path.duration(), index));
-            let tool = ToolState::new(kinematics, &sample.q, &sample.qd, &sample.qdd);
-            let torques = self.evaluate(&sample, &tool, &mut statistics).map_err(|reason| {
-                let pose = kinematics.forward(&sample.q);
-                PathError {
-                    t: sample.t,
-                    position: pose.translation.vector,
-                    rpy: rpy(&pose.rotation.to_rotation_matrix()),
-                    reason,
-                }
-            })?;
-            observe(&PathPoint {
-                index,
-                sample: &sample,
-                tool: &tool,
-                torques: &torques,
-                statistics: &statistics,
-            });
-        }
-        Ok(statistics)
+impl<'a> LineSampler<'a> {
+    /// `line` for the arm `ik` solves, from the branch nearest to `start`.
+    pub fn new(line: &'a CartesianLine, ik: &'a SphericalWristIk, start: &SVector<f64, 6>) -> Self {
+        LineSampler { sampler: CartesianSampler::new(ik), line, previous: *start }
     }
 }
 
-impl<'d, D: Dynamics<6>, const K: usize> PathAnalysis<'d, D, 6, K> {
-    /// Runs a Cartesian line with closed-form inverse kinematics
-    /// ([`CartesianSampler`]), starting from the branch nearest to
-    /// `start` (a configuration near the first pose: it picks shoulder,
-    /// elbow and wrist), each later sample continuing the previous one.
-    /// `observe` sees every sample after the statistics took it in. Stops at
-    /// the first failing sample, with its time, pose and reason.
-    pub fn run_cartesian<F>(
-        &self,
-        line: &CartesianLine,
-        ik: &SphericalWristIk,
-        start: &SVector<f64, 6>,
-        mut observe: F,
-    ) -> Result<[PathStatistics<6>; K], PathError>
-    where
-        F: FnMut(&PathPoint<'_, 6, K>),
-    {
-        let sampler = CartesianSampler::new(ik);
-        let mut statistics = self.empty_statistics();
-        let mut previous = *start;
-        for index in 0..self.samples {
-            let t = self.sample_time(line.duration(), index);
-            let (sample, tool) = sampler.sample(line, t, &previous)?;
-            let torques =
-                self.evaluate(&sample, &tool, &mut statistics).map_err(|reason| PathError {
-                    t,
-                    position: line.sample(t).position,
-                    rpy: rpy(&tool.motion.rotation),
-                    reason,
-                })?;
-            observe(&PathPoint {
-                index,
-                sample: &sample,
-                tool: &tool,
-                torques: &torques,
-                statistics: &statistics,
-            });
-            previous = sample.q;
-        }
-        Ok(statistics)
+impl PathSampler<6> for LineSampler<'_> {
+    fn duration(&self) -> f64 {
+        self.line.duration()
     }
+
+    fn sample(&mut self, t: f64) -> Result<(JointSample<6>, ToolState<6>), PathError> {
+        let (sample, tool) = self.sampler.sample(self.line, t, &self.previous)?;
+        self.previous = sample.q;
+        Ok((sample, tool))
+    }
+}
+
+/// A joint-space trajectory ([`JointTrajectory`]: a [`JointQuintic`],
+/// a [`JointLine`]) with the tool kinematics ([`ToolKinematics`]: generated
+/// code, or the generic [`Kinematics`]) for the tool's motion.
+///
+/// [`JointQuintic`]: crate::trajectory::JointQuintic
+/// [`JointLine`]: crate::trajectory::JointLine
+/// [`Kinematics`]: crate::kinematics::Kinematics
+#[derive(Clone, Copy, Debug)]
+pub struct JointPathSampler<'a, P: ?Sized, K: ?Sized> {
+    path: &'a P,
+    kinematics: &'a K,
+}
+
+impl<'a, P: ?Sized, K: ?Sized> JointPathSampler<'a, P, K> {
+    /// `path` on the robot whose tool `kinematics` gives.
+    pub fn new(path: &'a P, kinematics: &'a K) -> Self {
+        JointPathSampler { path, kinematics }
+    }
+}
+
+impl<const N: usize, P, K> PathSampler<N> for JointPathSampler<'_, P, K>
+where
+    P: JointTrajectory<N> + ?Sized,
+    K: ToolKinematics<N> + ?Sized,
+{
+    fn duration(&self) -> f64 {
+        self.path.duration()
+    }
+
+    /// Never an error: a joint trajectory is defined everywhere.
+    fn sample(&mut self, t: f64) -> Result<(JointSample<N>, ToolState<N>), PathError> {
+        let s = sample_joint(self.path, t);
+        Ok((s, ToolState::new(self.kinematics, &s.q, &s.qd, &s.qdd)))
+    }
+}
+
+/// The joint state of a joint-space trajectory at `t` (clamped into its
+/// `[0, T]`; the sample keeps `t` as given).
+pub fn sample_joint<const N: usize, P: JointTrajectory<N> + ?Sized>(
+    path: &P,
+    t: f64,
+) -> JointSample<N> {
+    let s = path.state(t);
+    JointSample { t, q: s.q, qd: s.qd, qdd: s.qdd }
 }

@@ -186,4 +186,18 @@ impl<const N: usize> ToolKinematics<N> for Kinematics<N> {
     fn tool_jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, 6, N> {
         self.jacobian(q)
     }
+
+    fn tool_bias_acceleration(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> Vector6<f64> {
+        self.world_frames(q).bias_acceleration(&self.bodies, qd)
+    }
+
+    /// One forward kinematics for the three.
+    fn tool_motion(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+    ) -> (Transform<f64>, SMatrix<f64, 6, N>, Vector6<f64>) {
+        let frames = self.world_frames(q);
+        (frames.tool, frames.jacobian(&self.bodies), frames.bias_acceleration(&self.bodies, qd))
+    }
 }

@@ -2,7 +2,7 @@
 
 use nalgebra::SVector;
 
-use super::{Quintic, TrajectoryError};
+use super::{Profile, ProfileSpec, Quintic, TrajectoryError};
 
 /// Joint positions, velocities and accelerations at one end of a segment.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,6 +33,14 @@ pub struct JointSample<const N: usize> {
     pub qdd: SVector<f64, N>,
     /// q'''(t)
     pub qddd: SVector<f64, N>,
+}
+
+/// A joint-space motion: the joint state at any time of `[0, T]`.
+pub trait JointTrajectory<const N: usize> {
+    /// `T`, s.
+    fn duration(&self) -> f64;
+    /// q, q', q'' at time `t` (clamped into `[0, T]`).
+    fn state(&self, t: f64) -> JointState<N>;
 }
 
 /// One [`Quintic`] per joint over a common duration: each joint meets its
@@ -129,5 +137,77 @@ impl<const N: usize> JointQuintic<N> {
     /// q''(t)
     pub fn qdd(&self, t: f64) -> SVector<f64, N> {
         self.sample(t).qdd
+    }
+}
+
+impl<const N: usize> JointTrajectory<N> for JointQuintic<N> {
+    fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    fn state(&self, t: f64) -> JointState<N> {
+        let s = self.sample(t);
+        JointState { q: s.q, qd: s.qd, qdd: s.qdd }
+    }
+}
+
+/// Every joint from `from` to `to` at once, in proportion, along one speed
+/// profile over the largest travel `L = max |to_i - from_i|`:
+/// `q(t) = from + (to - from) s(t) / L`, so the joint that travels farthest
+/// follows the profile and the others scale with it.
+///
+/// `state` clamps `t` into `[0, T]` (NaN counts as 0), like [`Profile`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointLine<const N: usize> {
+    from: SVector<f64, N>,
+    delta: SVector<f64, N>,
+    profile: Profile,
+}
+
+impl<const N: usize> JointLine<N> {
+    /// From `from` to `to` along the profile `spec` over the largest travel.
+    ///
+    /// Errors: [`TrajectoryError::JointNonFinite`] for a non-finite end
+    /// (`q0` for `from`, `q1` for `to`), [`TrajectoryError::Overflow`] when
+    /// a travel is not finite, and the profile's own errors (a zero travel
+    /// is [`TrajectoryError::InvalidLength`]).
+    pub fn new(
+        from: &SVector<f64, N>,
+        to: &SVector<f64, N>,
+        spec: ProfileSpec,
+    ) -> Result<Self, TrajectoryError> {
+        for (what, end) in [("q0", from), ("q1", to)] {
+            if let Some((joint, &value)) = end.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                return Err(TrajectoryError::JointNonFinite { joint, what, value });
+            }
+        }
+        let delta = to - from;
+        let travel = delta.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+        if !travel.is_finite() || delta.iter().any(|d| !d.is_finite()) {
+            return Err(TrajectoryError::Overflow);
+        }
+        Ok(JointLine { from: *from, delta, profile: spec.build(travel)? })
+    }
+
+    /// The profile along the largest travel.
+    pub fn profile(&self) -> &Profile {
+        &self.profile
+    }
+}
+
+impl<const N: usize> JointTrajectory<N> for JointLine<N> {
+    fn duration(&self) -> f64 {
+        self.profile.duration()
+    }
+
+    fn state(&self, t: f64) -> JointState<N> {
+        let p = self.profile.sample(t);
+        let l = self.profile.length();
+        let (sigma, sigma_dot, sigma_ddot) = (p.s / l, p.s_dot / l, p.s_ddot / l);
+        JointState {
+            q: self.from + self.delta * sigma,
+            qd: self.delta * sigma_dot,
+            qdd: self.delta * sigma_ddot,
+        }
     }
 }

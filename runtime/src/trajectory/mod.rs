@@ -13,7 +13,8 @@
 //! - [`CartesianLine`]: `p(t)`, `R(t)` and their rates in the world frame
 //!   (eqs. 1-14, 19-20); [`rotation`]: axis-angle and Rodrigues, robust at 0
 //!   and pi.
-//! - [`JointQuintic`]: one quintic per joint.
+//! - [`JointQuintic`]: one quintic per joint; [`JointLine`]: every joint
+//!   in proportion along one [`Profile`].
 //!
 //! Everything is allocation-free and `no_std`; evaluation never panics and
 //! never returns NaN (constructors reject what would). Times outside a
@@ -29,7 +30,7 @@ pub mod rotation;
 
 pub use cartesian::{CartesianLine, CartesianSample};
 pub use error::{Endpoint, ProfileKind, TrajectoryError};
-pub use joint::{JointQuintic, JointSample, JointState};
+pub use joint::{JointLine, JointQuintic, JointSample, JointState, JointTrajectory};
 pub use poly::{Cubic, Quintic, ScalarSample};
 pub use profile::{Profile, ProfileSample, ProfileSpec};
 pub use rotation::{axis_angle, rodrigues, skew};

@@ -1,0 +1,157 @@
+//! The analysis loop: sample a path at evenly spaced times, the robot's
+//! dynamics once per sample, each load's torques (`tau_robot - J^T w_load`,
+//! [`super::load`]) and [`PathStatistics`] per load, with an observer that
+//! sees every sample (for a recorder, a progress bar).
+
+use super::load::{load_torques, Load, ToolState};
+use super::path::{rpy, JointSample, PathError, PathFailure, PathSampler};
+use super::stats::PathStatistics;
+use nalgebra::{SVector, Vector3};
+use robodyn_core::model::JointLimits;
+use robodyn_core::Dynamics;
+
+/// 2,001 samples, as the seed paper's scenario.
+const DEFAULT_SAMPLES: usize = 2001;
+
+/// One load of an analysis and what it gave so far.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LoadCase<const N: usize> {
+    /// what the robot carries and what pushes on it
+    pub load: Load,
+    /// the statistics of the samples so far
+    pub statistics: PathStatistics<N>,
+    /// the joint torques of the latest sample, N·m (N)
+    pub torque: SVector<f64, N>,
+}
+
+impl<const N: usize> LoadCase<N> {
+    /// `load` before the first sample, no limits checked.
+    pub fn new(load: Load) -> Self {
+        Self::with_limits(load, [JointLimits::default(); N])
+    }
+
+    /// `load` before the first sample, checking `limits`.
+    pub fn with_limits(load: Load, limits: [JointLimits; N]) -> Self {
+        LoadCase { load, statistics: PathStatistics::with_limits(limits), torque: SVector::zeros() }
+    }
+}
+
+/// One sample of an analysis run, as the observer of [`PathAnalysis::run`]
+/// sees it, after every load's statistics took it in.
+#[derive(Clone, Copy, Debug)]
+pub struct PathPoint<'s, const N: usize> {
+    /// 0-based sample number
+    pub index: usize,
+    /// the joint state
+    pub sample: &'s JointSample<N>,
+    /// the sample's kinematics (the tool's position, rotation, twist,
+    /// acceleration, and the Jacobian)
+    pub tool: &'s ToolState<N>,
+    /// the loads in the analysis' order, this sample's torque and the
+    /// statistics so far (this sample included): read
+    /// `statistics.cumulative_energy()` for a time series
+    pub cases: &'s [LoadCase<N>],
+}
+
+/// A whole path analysis: `samples` evenly spaced times over a path's
+/// duration, each sample's joint state from a [`PathSampler`], the robot's
+/// dynamics once per sample, and each [`LoadCase`]'s torques and statistics.
+#[derive(Clone, Copy, Debug)]
+pub struct PathAnalysis<'d, D> {
+    /// the robot's dynamics
+    pub dynamics: &'d D,
+    /// world-frame gravity the payloads feel, m/s² (the robot's, rotated to the world)
+    pub gravity_world: Vector3<f64>,
+    /// number of samples, first at `t = 0`, last at `t = T` (one sample: `t = 0` only)
+    pub samples: usize,
+}
+
+impl<'d, D> PathAnalysis<'d, D> {
+    /// The default sample count, 2,001.
+    pub const DEFAULT_SAMPLES: usize = DEFAULT_SAMPLES;
+
+    /// [`PathAnalysis::DEFAULT_SAMPLES`] samples.
+    pub fn new(dynamics: &'d D, gravity_world: Vector3<f64>) -> Self {
+        PathAnalysis { dynamics, gravity_world, samples: DEFAULT_SAMPLES }
+    }
+
+    /// With another sample count.
+    pub fn with_samples(mut self, samples: usize) -> Self {
+        self.samples = samples;
+        self
+    }
+
+    /// The time of sample `k` over `duration`: `duration k / (samples - 1)`,
+    /// the first exactly 0, the last exactly `duration`.
+    pub fn sample_time(&self, duration: f64, k: usize) -> f64 {
+        if self.samples <= 1 || k == 0 {
+            0.0
+        } else if k + 1 >= self.samples {
+            duration
+        } else {
+            duration * k as f64 / (self.samples - 1) as f64
+        }
+    }
+
+    /// [`PathAnalysis::run`] for `K` loads known at compile time, each
+    /// checking `limits`: their statistics.
+    pub fn statistics<const N: usize, const K: usize, P, F>(
+        &self,
+        path: &mut P,
+        loads: [Load; K],
+        limits: [JointLimits; N],
+        observe: F,
+    ) -> Result<[PathStatistics<N>; K], PathError>
+    where
+        D: Dynamics<N>,
+        P: PathSampler<N> + ?Sized,
+        F: FnMut(&PathPoint<'_, N>),
+    {
+        let mut cases = loads.map(|load| LoadCase::with_limits(load, limits));
+        self.run(path, &mut cases, observe)?;
+        Ok(cases.map(|case| case.statistics))
+    }
+
+    /// Runs `path`, feeding every sample to each of `cases` (fresh, as
+    /// [`LoadCase::new`] makes them) and then to `observe`. Stops at the
+    /// first sample that fails, with its time, pose and reason: the
+    /// sampler's (out of reach, singular, non-finite) or a non-finite
+    /// torque (from a NaN in the model or a load).
+    pub fn run<const N: usize, P, F>(
+        &self,
+        path: &mut P,
+        cases: &mut [LoadCase<N>],
+        mut observe: F,
+    ) -> Result<(), PathError>
+    where
+        D: Dynamics<N>,
+        P: PathSampler<N> + ?Sized,
+        F: FnMut(&PathPoint<'_, N>),
+    {
+        let duration = path.duration();
+        for index in 0..self.samples {
+            let t = self.sample_time(duration, index);
+            let (sample, tool) = path.sample(t)?;
+            let s = &sample;
+            let robot = self.dynamics.inverse_dynamics(&s.q, &s.qd, &s.qdd);
+            for (load, case) in cases.iter_mut().enumerate() {
+                case.torque = robot;
+                if !case.load.is_none() {
+                    case.torque += load_torques(&tool, &case.load, &self.gravity_world);
+                }
+                // The joint state is finite (the sampler checked it), so only
+                // the torque can be rejected.
+                case.statistics.push(t, &s.q, &s.qd, &s.qdd, &case.torque).map_err(|_| {
+                    PathError {
+                        t,
+                        position: tool.motion.position,
+                        rpy: rpy(&tool.motion.rotation),
+                        reason: PathFailure::NonFiniteTorque { load },
+                    }
+                })?;
+            }
+            observe(&PathPoint { index, sample: s, tool: &tool, cases });
+        }
+        Ok(())
+    }
+}
