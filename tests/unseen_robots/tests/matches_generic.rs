@@ -3,18 +3,16 @@
 //! odd angles, offsets, products of inertia, motors, friction, a rotated base,
 //! a tool and a payload) against the generic solver.
 
-mod common;
-
-use common::{assert_close, Rng};
 use robodyn::{Dynamics, NewtonEuler, Robot};
-
-include!(concat!(env!("OUT_DIR"), "/unseen_robots.rs"));
+use robodyn_testkit::{assert_close, Rng};
+use robodyn_unseen_robots::*;
 
 fn check<const N: usize>(generated: &impl Dynamics<N>, index: usize) {
-    let path = format!("{}/unseen{index}.yaml", env!("OUT_DIR"));
+    let path = format!("{ROBOT_DIR}/unseen{index}.yaml");
     let robot = Robot::from_yaml_file(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(robot.dof(), index + 1, "{path}");
     let generic = NewtonEuler::<N>::new(&robot).expect("joint count");
-    let mut rng = Rng(77 + index as u64);
+    let mut rng = Rng::new(77 + index as u64);
     for _ in 0..300 {
         let (q, qd, qdd) = (rng.vector::<N>(3.0), rng.vector::<N>(2.0), rng.vector::<N>(5.0));
         let what = format!("unseen{index}");
