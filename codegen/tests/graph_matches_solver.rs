@@ -7,8 +7,10 @@ use robodyn_codegen::trace::{trace_function, Function};
 use robodyn_core::body::build_bodies;
 use robodyn_core::crba::{self, CrbaWork};
 use robodyn_core::model::{Convention, Inertia, Joint, JointType, Link, Motor, Pose};
+use robodyn_core::nalgebra::Rotation3;
 use robodyn_core::rnea::{self, RneaWork, Terms};
 use robodyn_core::BodyModel;
+use robodyn_testkit::{close, principal_moments, rotated_inertia};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 fn twist() -> impl Strategy<Value = f64> {
@@ -19,20 +21,13 @@ fn length() -> impl Strategy<Value = f64> {
     prop_oneof![Just(0.0), -0.6..0.6f64]
 }
 
-/// A physically valid inertia: principal moments from three non-negative
-/// "extents" (so triangle inequalities hold), rotated by a random rotation.
+/// A physically valid inertia (the testkit's rule): principal moments from
+/// three non-negative second moments (so the triangle inequalities hold),
+/// rotated by a random rotation.
 fn inertia() -> impl Strategy<Value = Inertia> {
     (0.0..0.2f64, 0.0..0.2f64, 0.0..0.2f64, -3.0..3.0f64, -3.0..3.0f64, -3.0..3.0f64).prop_map(
         |(a, b, c, r, p, y)| {
-            let principal = [b + c, a + c, a + b];
-            let rot = Pose { xyz: [0.0; 3], rpy: [r, p, y] }.rotation();
-            let mut m = [[0.0; 3]; 3];
-            for (i, row) in m.iter_mut().enumerate() {
-                for (j, e) in row.iter_mut().enumerate() {
-                    *e = (0..3).map(|k| rot[i][k] * principal[k] * rot[j][k]).sum();
-                }
-            }
-            Inertia { xx: m[0][0], yy: m[1][1], zz: m[2][2], xy: m[0][1], xz: m[0][2], yz: m[1][2] }
+            rotated_inertia(principal_moments([a, b, c]), &Rotation3::from_euler_angles(r, p, y))
         },
     )
 }
@@ -73,10 +68,6 @@ fn robot() -> impl Strategy<Value = (Convention, Vec<Joint>, Vec<[f64; 3]>)> {
             let convention = if modified { Convention::Modified } else { Convention::Standard };
             (convention, joints, state)
         })
-}
-
-fn close(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e-10 * (1.0 + a.abs().max(b.abs()))
 }
 
 proptest! {
@@ -121,7 +112,7 @@ proptest! {
             let got = traced.graph.evaluate(&traced.outputs, input);
             prop_assert_eq!(got.len(), expected.len());
             for (g, e) in got.iter().zip(&expected) {
-                prop_assert!(close(*g, *e), "{:?}: graph {} vs solver {}", function, g, e);
+                prop_assert!(close(g, e, 1e-10), "{:?}: graph {} vs solver {}", function, g, e);
             }
         }
     }

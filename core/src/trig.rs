@@ -201,6 +201,7 @@ fn kernel_cos(x: f64, y: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::sin_cos;
+    use robodyn_testkit::Rng;
 
     /// Distance in ulps between two finite doubles of the same sign (or zeros).
     fn ulps(a: f64, b: f64) -> u64 {
@@ -235,19 +236,6 @@ mod tests {
         *worst = (*worst).max(e);
     }
 
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            self.0
-        }
-        fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-            lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
-        }
-    }
-
     #[test]
     fn constants_add_up() {
         use super::*;
@@ -263,7 +251,7 @@ mod tests {
 
     #[test]
     fn many_at_once_are_one_at_a_time() {
-        let mut rng = Rng(42);
+        let mut rng = Rng::new(42);
         let specials = [0.0, -0.0, 1e-300, f64::NAN, f64::INFINITY, 1e7, core::f64::consts::PI];
         for round in 0..20_000 {
             let mut x: [f64; 6] = core::array::from_fn(|_| rng.uniform(-4.0, 4.0));
@@ -321,7 +309,7 @@ mod tests {
 
     #[test]
     fn random_joint_angles_and_beyond() {
-        let mut rng = Rng(0x0123_4567_89AB_CDEF);
+        let mut rng = Rng::new(0x0123_4567_89AB_CDEF);
         let (mut worst, mut differ, mut total) = (0, 0, 0);
         for (lo, hi, count) in [
             (-core::f64::consts::PI, core::f64::consts::PI, 1_000_000),
@@ -343,10 +331,10 @@ mod tests {
     #[test]
     fn random_bit_patterns() {
         // Every exponent, so tiny, subnormal, huge and non-finite arguments too.
-        let mut rng = Rng(0xDEAD_BEEF_CAFE_F00D);
+        let mut rng = Rng::new(0xDEAD_BEEF_CAFE_F00D);
         let (mut worst, mut differ) = (0, 0);
         for _ in 0..500_000 {
-            check(f64::from_bits(rng.next()), &mut worst, &mut differ);
+            check(f64::from_bits(rng.next_u64()), &mut worst, &mut differ);
         }
         assert!(worst <= 1);
     }

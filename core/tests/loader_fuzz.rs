@@ -5,39 +5,16 @@
 //! accepts must hold only finite numbers and non-negative masses.
 #![cfg(feature = "yaml")]
 
-use std::path::PathBuf;
-
 use robodyn_core::Robot;
+use robodyn_testkit::{robot_path, Rng};
 
 const NAME: &str = "fuzz.yaml";
 
-/// xorshift64*, seeded: the inputs are the same on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-    }
-
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-
-    fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
-        &items[self.below(items.len())]
-    }
-}
-
+/// The repository's Puma 560 file (the testkit's data rule: the
+/// repository's own copy, which `tests/reference.rs` checks against the
+/// shared reference set).
 fn puma_text() -> String {
-    let shared = PathBuf::from("/work/shared/reference/puma560.yaml");
-    let path = if shared.exists() {
-        shared
-    } else {
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/puma560.yaml")
-    };
+    let path = robot_path("puma560");
     std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
@@ -97,7 +74,7 @@ fn thousands_of_broken_inputs() {
     let bytes = puma.as_bytes();
     let (mut ok, mut err) = (0usize, 0usize);
     let mut count = 0usize;
-    let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+    let mut rng = Rng::new(0x9E37_79B9_7F4A_7C15);
 
     // 1. every truncation (about 3,000 inputs)
     for cut in 0..=bytes.len() {
@@ -112,7 +89,7 @@ fn thousands_of_broken_inputs() {
         let mut m = bytes.to_vec();
         for _ in 0..1 + rng.below(4) {
             let at = rng.below(m.len());
-            let b = if rng.below(2) == 0 { *rng.pick(SPECIAL) } else { rng.next() as u8 };
+            let b = if rng.below(2) == 0 { *rng.pick(SPECIAL) } else { rng.next_u64() as u8 };
             match rng.below(3) {
                 0 => m[at] = b,
                 1 => m.insert(at, b),
@@ -177,7 +154,7 @@ fn thousands_of_broken_inputs() {
         let mut t = String::new();
         for _ in 0..rng.below(120) {
             if rng.below(8) == 0 {
-                t.push(char::from_u32(rng.next() as u32 % 0x3000).unwrap_or('?'));
+                t.push(char::from_u32(rng.next_u64() as u32 % 0x3000).unwrap_or('?'));
             } else {
                 let w = *rng.pick(WORDS);
                 t.push_str(w);

@@ -3,19 +3,9 @@
 #![cfg(feature = "yaml")]
 
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
-use std::path::PathBuf;
-
 use robodyn_core::model::STANDARD_GRAVITY;
 use robodyn_core::{Convention, JointType, LoadError, Pose, Robot};
-
-/// The reference file, from the shared reference set or the repository's copy.
-fn reference(name: &str) -> PathBuf {
-    let shared = PathBuf::from("/work/shared/reference").join(name);
-    if shared.exists() {
-        return shared;
-    }
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots").join(name)
-}
+use robodyn_testkit::robot;
 
 fn load(text: &str) -> Robot {
     match Robot::from_yaml_str(text, "test.yaml") {
@@ -46,7 +36,7 @@ fn deg(v: f64) -> f64 {
 
 #[test]
 fn puma560_loads() {
-    let r = Robot::from_yaml_file(reference("puma560.yaml")).unwrap();
+    let r = robot("puma560");
     assert_eq!(r.name, "puma560");
     assert_eq!(r.description.as_deref(), Some("Unimation Puma 560 (RTB Puma560)"));
     assert_eq!(r.convention, Convention::Standard);
@@ -81,7 +71,7 @@ fn puma560_loads() {
 
 #[test]
 fn panda_mdh_loads() {
-    let r = Robot::from_yaml_file(reference("panda_mdh.yaml")).unwrap();
+    let r = robot("panda_mdh");
     assert_eq!(r.name, "panda_mdh");
     assert_eq!(r.convention, Convention::Modified);
     assert_eq!(r.gravity, [0.0, 0.0, -9.81]);

@@ -5,6 +5,7 @@ use robodyn_core::body::build_bodies;
 use robodyn_core::model::{Convention, Inertia, Joint, Link, Pose};
 use robodyn_core::nalgebra::{SMatrix, SVector};
 use robodyn_core::{BodyModel, Dynamics, NewtonEuler};
+use robodyn_testkit::{close, Rng};
 
 /// Spong, Hutchinson & Vidyasagar, *Robot Modeling and Control*, §7.4.1:
 /// the two-link planar elbow arm, gravity along -y of the base frame.
@@ -66,10 +67,6 @@ impl Planar {
     }
 }
 
-fn close(a: f64, b: f64, tol: f64) -> bool {
-    (a - b).abs() <= tol * (1.0 + a.abs().max(b.abs()))
-}
-
 #[test]
 fn planar_two_link_matches_spong() {
     let arm = Planar {
@@ -84,13 +81,8 @@ fn planar_two_link_matches_spong() {
         g: 9.81,
     };
     let solver = arm.solver();
-    let mut seed = 0x2545_f491_4f6c_dd1du64;
-    let mut next = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 3.0
-    };
+    let mut rng = Rng::new(0x2545_f491_4f6c_dd1d);
+    let mut next = move || rng.uniform(-3.0, 3.0);
     for _ in 0..200 {
         let q = SVector::<f64, 2>::new(next(), next());
         let qd = SVector::<f64, 2>::new(next(), next());
@@ -104,14 +96,14 @@ fn planar_two_link_matches_spong() {
         let g_ref = arm.gravity([q[0], q[1]]);
         for i in 0..2 {
             for j in 0..2 {
-                assert!(close(m[(i, j)], m_ref[(i, j)], 1e-12), "M {m} vs {m_ref}");
+                assert!(close(&m[(i, j)], &m_ref[(i, j)], 1e-12), "M {m} vs {m_ref}");
             }
-            assert!(close(v[i], v_ref[i], 1e-12), "V {v} vs {v_ref}");
-            assert!(close(g[i], g_ref[i], 1e-12), "G {g} vs {g_ref}");
+            assert!(close(&v[i], &v_ref[i], 1e-12), "V {v} vs {v_ref}");
+            assert!(close(&g[i], &g_ref[i], 1e-12), "G {g} vs {g_ref}");
         }
         let tau_ref = m_ref * qdd + v_ref + g_ref;
         for i in 0..2 {
-            assert!(close(tau[i], tau_ref[i], 1e-12), "tau {tau} vs {tau_ref}");
+            assert!(close(&tau[i], &tau_ref[i], 1e-12), "tau {tau} vs {tau_ref}");
         }
     }
 }

@@ -4,66 +4,10 @@
 //! free motion.
 
 use robodyn_core::body::build_bodies;
-use robodyn_core::model::{Convention, Friction, Inertia, Joint, JointType, Link, Motor, Pose};
+use robodyn_core::model::{Convention, Friction, Inertia, Joint, JointType, Link, Pose};
 use robodyn_core::nalgebra::{SMatrix, SVector};
 use robodyn_core::{BodyModel, Dynamics, JointMotion, NewtonEuler};
-
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-
-    fn pick(&mut self, options: &[f64]) -> f64 {
-        options[(self.uniform(0.0, options.len() as f64) as usize).min(options.len() - 1)]
-    }
-
-    fn inertia(&mut self) -> Inertia {
-        // Principal moments from non-negative extents satisfy the triangle
-        // inequalities; rotate them to get products of inertia.
-        let (a, b, c) = (self.uniform(0.0, 0.1), self.uniform(0.0, 0.1), self.uniform(0.0, 0.1));
-        let principal = [b + c, a + c, a + b];
-        let rot = Pose {
-            xyz: [0.0; 3],
-            rpy: [self.uniform(-3.0, 3.0), self.uniform(-3.0, 3.0), self.uniform(-3.0, 3.0)],
-        }
-        .rotation();
-        let e = |i: usize, j: usize| (0..3).map(|k| rot[i][k] * principal[k] * rot[j][k]).sum();
-        Inertia { xx: e(0, 0), yy: e(1, 1), zz: e(2, 2), xy: e(0, 1), xz: e(0, 2), yz: e(1, 2) }
-    }
-
-    fn joints<const N: usize>(&mut self, prismatic: bool) -> [Joint; N] {
-        let twists = [0.0, std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_2, 0.4];
-        core::array::from_fn(|i| Joint {
-            joint_type: if prismatic && i == 2 {
-                JointType::Prismatic
-            } else {
-                JointType::Revolute
-            },
-            a: self.uniform(-0.5, 0.5),
-            alpha: self.pick(&twists),
-            d: if prismatic && i == 2 { 0.0 } else { self.uniform(-0.3, 0.3) },
-            theta: if prismatic && i == 2 { self.uniform(-1.0, 1.0) } else { 0.0 },
-            offset: self.uniform(-0.5, 0.5),
-            motor: Some(Motor { inertia: self.uniform(0.0, 1e-4), gear_ratio: 50.0 }),
-            friction: Friction { viscous: self.uniform(0.0, 2.0), coulomb: self.uniform(0.0, 1.0) },
-            link: Link {
-                mass: self.uniform(0.1, 5.0),
-                com: [self.uniform(-0.2, 0.2), self.uniform(-0.2, 0.2), self.uniform(-0.2, 0.2)],
-                inertia: self.inertia(),
-            },
-            ..Joint::default()
-        })
-    }
-
-    fn vector<const N: usize>(&mut self, scale: f64) -> SVector<f64, N> {
-        SVector::from_fn(|_, _| self.uniform(-scale, scale))
-    }
-}
+use robodyn_testkit::{assert_close, Rng};
 
 fn solver<const N: usize>(
     convention: Convention,
@@ -86,19 +30,9 @@ fn solver<const N: usize>(
     NewtonEuler::from_bodies(bodies, gravity)
 }
 
-fn assert_close<const R: usize, const C: usize>(
-    a: &SMatrix<f64, R, C>,
-    b: &SMatrix<f64, R, C>,
-    tol: f64,
-    what: &str,
-) {
-    let scale = 1.0 + a.amax().max(b.amax());
-    assert!((a - b).amax() <= tol * scale, "{what}: {a} vs {b}");
-}
-
 #[test]
 fn crba_equals_newton_euler_columns_and_is_spd() {
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut rng = Rng::new(0x9e37_79b9_7f4a_7c15);
     for case in 0..50 {
         let joints = rng.joints::<7>(case % 2 == 0);
         let convention = if case % 3 == 0 { Convention::Modified } else { Convention::Standard };
@@ -120,7 +54,7 @@ fn crba_equals_newton_euler_columns_and_is_spd() {
 
 #[test]
 fn inverse_dynamics_is_mass_coriolis_gravity_friction() {
-    let mut rng = Rng(12345);
+    let mut rng = Rng::new(12345);
     for case in 0..100 {
         let joints = rng.joints::<6>(case % 4 == 0);
         let ne = solver(Convention::Standard, &joints, [0.5, -0.2, -9.81]);
@@ -134,7 +68,7 @@ fn inverse_dynamics_is_mass_coriolis_gravity_friction() {
 
 #[test]
 fn friction_sign_of_zero_is_zero() {
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     let joints = rng.joints::<3>(false);
     let ne = solver(Convention::Standard, &joints, [0.0; 3]);
     let f = ne.friction(&SVector::<f64, 3>::new(0.0, 2.0, -1.0));
@@ -152,7 +86,7 @@ fn friction_sign_of_zero_is_zero() {
 /// from the standard link frame (far end) to the modified one (near end).
 #[test]
 fn standard_and_modified_conventions_agree() {
-    let mut rng = Rng(99);
+    let mut rng = Rng::new(99);
     for _ in 0..30 {
         let standard = rng.joints::<6>(true);
         let mut modified = standard;
@@ -257,7 +191,7 @@ fn potential_energy<const N: usize>(ne: &NewtonEuler<N>, q: &SVector<f64, N>) ->
 
 #[test]
 fn free_motion_conserves_energy() {
-    let mut rng = Rng(2024);
+    let mut rng = Rng::new(2024);
     let mut joints = rng.joints::<6>(true);
     for j in &mut joints {
         j.friction = Friction::default();
@@ -299,7 +233,7 @@ fn free_motion_conserves_energy() {
 /// Newton–Euler recursion at rest (`tau(q, 0, 0) - friction(0)`).
 #[test]
 fn gravity_equals_newton_euler_at_rest() {
-    let mut rng = Rng(31337);
+    let mut rng = Rng::new(31337);
     for case in 0..100 {
         let joints = rng.joints::<7>(case % 2 == 1);
         let convention = if case % 3 == 0 { Convention::Modified } else { Convention::Standard };
@@ -318,7 +252,7 @@ fn gravity_equals_newton_euler_at_rest() {
 /// every revolute body gives up its mass.
 #[test]
 fn base_parameters_keep_every_torque() {
-    let mut rng = Rng(0x5eed_ba5e);
+    let mut rng = Rng::new(0x5eed_ba5e);
     for case in 0..60 {
         let mut joints = rng.joints::<6>(case % 2 == 0);
         if case % 3 == 0 {
