@@ -22,6 +22,7 @@ use robodyn::analysis::{CartesianSampler, Load, PathAnalysis};
 use robodyn::kinematics::{Kinematics, SphericalWristIk};
 use robodyn::nalgebra::{Isometry3, Rotation3, SVector, Vector3};
 use robodyn::trajectory::{CartesianLine, Profile};
+use robodyn_testkit::{elbow_down_start, robot};
 use std::f64::consts::PI;
 use std::hint::black_box;
 use std::time::Duration;
@@ -43,11 +44,7 @@ struct Scenario {
 }
 
 fn scenario() -> Scenario {
-    let mut robot = robodyn::Robot::from_yaml_file(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/robots/seed_arm.yaml"
-    ))
-    .unwrap_or_else(|e| panic!("{e}"));
+    let mut robot = robot("seed_arm");
     // method.md: the base 532 mm above the world origin.
     robot.base.xyz = [0.0, 0.0, 0.532];
     let kinematics = Kinematics::<6>::from_robot(&robot).expect("six joints");
@@ -70,30 +67,6 @@ fn scenario() -> Scenario {
         Load::point_mass(10.0).with_tool_moment(Vector3::new(0.0, 0.0, 10.0)),
     ];
     Scenario { ik, line, start, loads, gravity_world: Vector3::from(robot.gravity) }
-}
-
-/// Of the solutions of the first pose, shoulder and wrist not flipped, the
-/// elbow below the line from the shoulder (axis 2) to the wrist centre (as
-/// `runtime/tests/analysis_path.rs`).
-fn elbow_down_start(ik: &SphericalWristIk, pose: &Isometry3<f64>) -> SVector<f64, 6> {
-    let solutions = ik.solve_all(pose).expect("the first pose is reachable");
-    let kin = ik.kinematics();
-    for (branch, q) in solutions.iter() {
-        if branch.shoulder_flipped || branch.wrist_flipped {
-            continue;
-        }
-        let frames = kin.frames(q);
-        let shoulder = frames[1].translation.vector;
-        let elbow = frames[2].translation.vector;
-        // Body frame 5 sits on the wrist centre.
-        let wrist = frames[4].translation.vector;
-        let d = wrist - shoulder;
-        let on_line = shoulder + d * ((elbow - shoulder).dot(&d) / d.norm_squared());
-        if elbow.z < on_line.z {
-            return *q;
-        }
-    }
-    panic!("no elbow-down solution among {solutions:?}");
 }
 
 fn main() {

@@ -91,7 +91,7 @@ fn pool<const N: usize>(seed: u64) -> Box<[State<N>; POOL]> {
 /// `sin_cos` alone, as the generated code calls it: the floor under every
 /// generated function (one call per joint whose angle matters).
 fn bench_trig(c: &mut Criterion) {
-    let mut rng = common::Rng(7);
+    let mut rng = robodyn_testkit::Rng::new(7);
     let angles: Box<[f64; POOL]> = (0..POOL)
         .map(|_| rng.uniform(-std::f64::consts::PI, std::f64::consts::PI))
         .collect::<Vec<_>>()

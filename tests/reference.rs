@@ -1,12 +1,12 @@
 //! Third-party reference dynamics (Robotics Toolbox for Python 1.5.0 and
 //! Pinocchio 4.1.0, `tests/data/reference/`, copied from `shared/reference/`)
-//! through the generic solver and the generated code.
+//! through the generic solver and the generated code, and the copies against
+//! the shared set (the forward-dynamics and derivative files too, which the
+//! tests here do not read yet).
 
-mod common;
-
-use common::{assert_close, robot};
 use robodyn::nalgebra::{SMatrix, SVector};
 use robodyn::{Dynamics, NewtonEuler};
+use robodyn_testkit::{assert_close, robot, shared_dir};
 use serde_json::Value;
 
 #[robodyn::robot_dynamics("robots/puma560.yaml")]
@@ -96,23 +96,50 @@ fn panda_generated_matches_reference() {
     check::<7>("panda_mdh", &PandaMdh, "generated");
 }
 
-/// The copies here are the project's shared reference set, unchanged.
+/// The copies here are the project's shared reference set, unchanged:
+/// every file of `tests/data/reference/` byte for byte, none missing from
+/// either side, and the robot files in `robots/` the reference robots
+/// (comments aside). Fails when `../shared` is missing.
 #[test]
 fn reference_copies_match_shared() {
-    let shared = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/reference");
-    if !std::path::Path::new(shared).is_dir() {
-        eprintln!("{shared} not present; comparing nothing");
-        return;
+    let shared = shared_dir().join("reference");
+    let copies = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/reference");
+    let names = |dir: &std::path::Path| -> std::collections::BTreeSet<String> {
+        std::fs::read_dir(dir)
+            .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+            .map(|entry| {
+                entry.expect("a directory entry").file_name().into_string().expect("UTF-8")
+            })
+            .filter(|name| !name.ends_with(".yaml"))
+            .collect()
+    };
+    let copied = names(&copies);
+    assert_eq!(
+        copied,
+        names(&shared),
+        "tests/data/reference/ and shared/reference/ list different files"
+    );
+    for name in [
+        "README.md",
+        "puma560.json",
+        "panda_mdh.json",
+        "puma560.forward_and_derivatives.json",
+        "panda_mdh.forward_and_derivatives.json",
+    ] {
+        assert!(copied.contains(name), "tests/data/reference/{name} is missing");
+    }
+    for name in &copied {
+        let read = |path: std::path::PathBuf| {
+            std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        };
+        assert!(
+            read(copies.join(name)) == read(shared.join(name)),
+            "tests/data/reference/{name} differs from shared/reference/{name}"
+        );
     }
     for name in ["puma560", "panda_mdh"] {
-        let copy = std::fs::read(format!(
-            "{}/tests/data/reference/{name}.json",
-            env!("CARGO_MANIFEST_DIR")
-        ));
-        let original = std::fs::read(format!("{shared}/{name}.json"));
-        assert_eq!(copy.ok(), original.ok(), "{name}.json differs from shared/reference");
-        // The robot files in robots/ are the reference robots (comments aside).
-        let yaml = robodyn::Robot::from_yaml_file(format!("{shared}/{name}.yaml")).expect("loads");
+        let path = shared.join(format!("{name}.yaml"));
+        let yaml = robodyn::Robot::from_yaml_file(&path).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(yaml, robot(name), "robots/{name}.yaml differs from shared/reference");
     }
 }

@@ -2,11 +2,9 @@
 //! header (Spong, Hutchinson & Vidyasagar, *Robot Modeling and Control*,
 //! §7.4), through the generic solver and the generated code.
 
-mod common;
-
-use common::{assert_close, robot, Rng};
 use robodyn::nalgebra::{Matrix2, Vector2};
 use robodyn::{Dynamics, NewtonEuler};
+use robodyn_testkit::{assert_close, robot, Rng};
 
 #[robodyn::robot_dynamics("robots/planar2.yaml")]
 struct Planar2;
@@ -27,7 +25,7 @@ fn closed_form(q: Vector2<f64>, qd: Vector2<f64>) -> (Matrix2<f64>, Vector2<f64>
 #[test]
 fn planar2_file_matches_spong() {
     let generic = NewtonEuler::<2>::new(&robot("planar2")).expect("2 joints");
-    let mut rng = Rng(42);
+    let mut rng = Rng::new(42);
     for _ in 0..500 {
         let (q, qd, qdd) = (rng.vector::<2>(3.2), rng.vector::<2>(3.0), rng.vector::<2>(8.0));
         let (m, v, g) = closed_form(q, qd);

@@ -5,6 +5,7 @@
 
 use robodyn::nalgebra::SVector;
 use robodyn::NewtonEuler;
+use robodyn_testkit::Rng;
 
 /// Number of states in a pool: enough that neither the compiler nor the
 /// branch predictor can learn the inputs. Measured here: cycling through
@@ -22,25 +23,9 @@ pub struct State<const N: usize> {
     pub qdd: SVector<f64, N>,
 }
 
-/// A small deterministic generator (xorshift64), so every run sees the same states.
-pub struct Rng(pub u64);
-
-impl Rng {
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-
-    pub fn vector<const N: usize>(&mut self, scale: f64) -> SVector<f64, N> {
-        SVector::from_fn(|_, _| self.uniform(-scale, scale))
-    }
-}
-
 /// `POOL` random states: `q` in [-pi, pi], `qd` in [-3, 3], `qdd` in [-10, 10].
 pub fn states<const N: usize>(seed: u64) -> Vec<State<N>> {
-    let mut rng = Rng(0x9E37_79B9_7F4A_7C15 ^ seed);
+    let mut rng = Rng::new(seed);
     (0..POOL)
         .map(|_| State {
             q: rng.vector(std::f64::consts::PI),
@@ -52,9 +37,7 @@ pub fn states<const N: usize>(seed: u64) -> Vec<State<N>> {
 
 /// The robot file `robots/NAME.yaml` in the generic solver.
 pub fn generic<const N: usize>(name: &str) -> NewtonEuler<N> {
-    let path = format!("{}/robots/{name}.yaml", env!("CARGO_MANIFEST_DIR"));
-    let robot = robodyn::Robot::from_yaml_file(&path).unwrap_or_else(|e| panic!("{e}"));
-    NewtonEuler::new(&robot).unwrap_or_else(|e| panic!("{name}: {e}"))
+    NewtonEuler::new(&robodyn_testkit::robot(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
 #[robodyn::robot_dynamics("robots/seed_arm.yaml")]

@@ -1,6 +1,6 @@
-// The path is relative to CARGO_MANIFEST_DIR, which for trybuild is
-// target/tests/trybuild/robodyn-cli inside the repository.
-#[robodyn::robot_dynamics("../../../../tests/ui/negative_mass.yaml")]
+// The path is relative to CARGO_MANIFEST_DIR: trybuild's project, where
+// tests/macro_errors.rs copies the robot files of tests/ui/.
+#[robodyn::robot_dynamics("tests/ui/negative_mass.yaml")]
 pub struct NegativeMass;
 
 fn main() {}
