@@ -13,7 +13,6 @@ use robodyn::model::{Convention, Joint, JointType, Payload, Pose};
 use robodyn::nalgebra::{SVector, Vector3};
 use robodyn::NewtonEuler;
 use support::analysis::*;
-use support::*;
 
 /// A prismatic-joint arm (a SCARA with its vertical axis), for the branches
 /// the 6R arms miss.
@@ -52,8 +51,8 @@ fn check_payload<const N: usize>(
         let payload = rng.payload();
         let merged = build_with_payload(convention, joints, &base(), tool, &payload);
         let q = rng.angles::<N>();
-        let qd = rng.vector::<N>(-2.0, 2.0);
-        let qdd = rng.vector::<N>(-5.0, 5.0);
+        let qd = rng.vector::<N>(2.0);
+        let qdd = rng.vector::<N>(5.0);
         let tau = joint_torques(
             &plain.dynamics,
             &plain.kinematics,
@@ -73,6 +72,7 @@ fn check_payload<const N: usize>(
 }
 
 use robodyn::Dynamics;
+use robodyn_testkit::Rng;
 
 #[test]
 fn a_payload_is_the_last_link_made_heavier() {
@@ -95,8 +95,8 @@ fn a_payload_is_the_last_link_made_heavier() {
 fn check_tool_state<const N: usize>(name: &str, kin: &Kinematics<N>, rng: &mut Rng) {
     for _ in 0..20 {
         let q = rng.angles::<N>();
-        let qd = rng.vector::<N>(-2.0, 2.0);
-        let qdd = rng.vector::<N>(-5.0, 5.0);
+        let qd = rng.vector::<N>(2.0);
+        let qdd = rng.vector::<N>(5.0);
         let state = ToolState::new(kin, &q, &qd, &qdd);
         assert!((state.jacobian - kin.jacobian(&q)).amax() < 1e-12, "{name}: J");
         assert!((state.motion.twist - kin.tool_velocity(&q, &qd)).amax() < 1e-12, "{name}: twist");
@@ -197,8 +197,8 @@ fn check_virtual_work<const N: usize>(name: &str, arm: &Arm<N>, rng: &mut Rng) {
     let h = 1e-6;
     for _ in 0..10 {
         let q = rng.angles::<N>();
-        let force = rng.vector::<3>(-50.0, 50.0);
-        let moment = rng.vector::<3>(-10.0, 10.0);
+        let force = rng.vector::<3>(50.0);
+        let moment = rng.vector::<3>(10.0);
         let load = Load::NONE.with_tool_force(force).with_tool_moment(moment);
         let tau = load_only(arm, &load, &q);
         let rotation = arm.kinematics.forward(&q).rotation;
@@ -251,8 +251,8 @@ fn one_dynamics_evaluation_serves_every_load() {
     ];
     for _ in 0..10 {
         let q = rng.angles::<6>();
-        let qd = rng.vector::<6>(-2.0, 2.0);
-        let qdd = rng.vector::<6>(-5.0, 5.0);
+        let qd = rng.vector::<6>(2.0);
+        let qdd = rng.vector::<6>(5.0);
         let g = &arm.gravity_world;
         let state = ToolState::new(&arm.kinematics, &q, &qd, &qdd);
         let all = joint_torques_for_loads(&arm.dynamics, &state, &loads, g, &q, &qd, &qdd);

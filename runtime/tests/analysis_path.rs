@@ -11,6 +11,7 @@ use robodyn::model::{Convention, Pose};
 use robodyn::nalgebra::{Rotation3, SVector, Vector3};
 use robodyn::trajectory::{CartesianLine, JointQuintic, ProfileSpec};
 use robodyn::Dynamics;
+use robodyn_testkit::{assert_close, elbow_down_start};
 use support::analysis::*;
 use support::*;
 
@@ -296,7 +297,8 @@ fn a_joint_quintic_runs_through_the_same_analysis() {
         // 2,001 samples put one on the midpoint, where the speed peaks.
         assert!((j.max_velocity - 1.875 * span / duration).abs() < 1e-12, "joint {}", i + 1);
         let peak_acceleration = 10.0 / 3f64.sqrt() * span / (duration * duration);
-        assert!((j.max_acceleration - peak_acceleration).abs() < 1e-5 * (1.0 + peak_acceleration));
+        let what = format!("joint {} peak acceleration", i + 1);
+        assert_close(&j.max_acceleration, &peak_acceleration, 1e-5, &what);
     }
     // Joint 6 moves 2 rad in 2 s: peak 1.875 rad/s over the 1 rad/s limit.
     let v = stats[0].violation(5, LimitKind::Velocity).expect("joint 6 too fast");

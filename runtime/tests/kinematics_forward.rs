@@ -6,6 +6,7 @@ use core::f64::consts::{FRAC_PI_2, PI};
 use robodyn::kinematics::Kinematics;
 use robodyn::model::{Convention, Pose};
 use robodyn::nalgebra::{Matrix3, SVector, Vector2, Vector3};
+use robodyn_testkit::Rng;
 use support::kinematics::*;
 use support::*;
 

@@ -7,6 +7,7 @@ use core::f64::consts::{FRAC_PI_2, PI};
 use robodyn::kinematics::{Branch, IkError, Kinematics, SphericalWristIk, Unsupported};
 use robodyn::model::{Convention, Joint, Pose};
 use robodyn::nalgebra::{Isometry3, SVector, Vector3};
+use robodyn_testkit::Rng;
 use support::kinematics::*;
 use support::*;
 
@@ -458,8 +459,7 @@ fn solve_near_is_the_nearest_of_all_solutions_from_anywhere() {
             }
             done += 1;
             let target = kin.forward(&q);
-            let previous =
-                if done % 2 == 0 { rng.vector::<6>(-7.0, 7.0) } else { q + rng.vector(-0.3, 0.3) };
+            let previous = if done % 2 == 0 { rng.vector::<6>(7.0) } else { q + rng.vector(0.3) };
             let near = ik.solve_near(&target, &previous).unwrap();
             let expected = nearest_of_all(&ik, &target, &previous);
             assert!(

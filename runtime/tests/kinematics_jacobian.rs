@@ -7,6 +7,7 @@ use core::f64::consts::PI;
 use robodyn::kinematics::{IkError, Kinematics, SphericalWristIk};
 use robodyn::model::{Convention, Pose};
 use robodyn::nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
+use robodyn_testkit::Rng;
 use support::kinematics::*;
 use support::*;
 
@@ -103,7 +104,7 @@ fn jacobian_dot_matches_finite_differences_along_the_motion() {
     for (n, kin) in robots().iter().enumerate() {
         for _ in 0..25 {
             let q = rng.angles::<6>();
-            let qd = rng.vector::<6>(-2.0, 2.0);
+            let qd = rng.vector::<6>(2.0);
             let (j, jd) = kin.jacobian_and_dot(&q, &qd);
             assert_eq!(j, kin.jacobian(&q));
             assert_eq!(jd, kin.jacobian_dot(&q, &qd));
@@ -122,8 +123,8 @@ fn tool_acceleration_is_the_derivative_of_the_tool_velocity() {
     let h = 1e-5;
     for (n, kin) in robots().iter().enumerate() {
         let q0 = rng.angles::<6>();
-        let qd = rng.vector::<6>(-1.5, 1.5);
-        let qdd = rng.vector::<6>(-3.0, 3.0);
+        let qd = rng.vector::<6>(1.5);
+        let qdd = rng.vector::<6>(3.0);
         let q_at = |t: f64| q0 + qd * t + qdd * (t * t / 2.0);
         let v_at = |t: f64| kin.tool_velocity(&q_at(t), &(qd + qdd * t));
         let numeric = (v_at(h) - v_at(-h)) / (2.0 * h);
@@ -144,8 +145,8 @@ fn joint_rates_invert_the_jacobian() {
         let mut checked = 0;
         while checked < 30 {
             let q = rng.angles::<6>();
-            let qd = rng.vector::<6>(-1.0, 1.0);
-            let qdd = rng.vector::<6>(-2.0, 2.0);
+            let qd = rng.vector::<6>(1.0);
+            let qdd = rng.vector::<6>(2.0);
             let (j, jd) = kin.jacobian_and_dot(&q, &qd);
             let xd = j * qd;
             let xdd = j * qdd + jd * qd;

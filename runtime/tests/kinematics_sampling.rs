@@ -12,6 +12,7 @@ use robodyn::kinematics::{Kinematics, SphericalWristIk};
 use robodyn::model::{Convention, Pose};
 use robodyn::nalgebra::{Isometry3, Translation3, UnitQuaternion};
 use robodyn::trajectory::{CartesianLine, ProfileSpec};
+use robodyn_testkit::Rng;
 use support::kinematics::*;
 use support::*;
 
@@ -45,8 +46,8 @@ fn sampled_joint_rates_match_the_kinematics_module() {
                 continue;
             }
             let start = kin.forward(&q);
-            let shift = Translation3::from(rng.vector::<3>(-0.03, 0.03));
-            let turn = UnitQuaternion::from_scaled_axis(rng.vector::<3>(-0.1, 0.1));
+            let shift = Translation3::from(rng.vector::<3>(0.03));
+            let turn = UnitQuaternion::from_scaled_axis(rng.vector::<3>(0.1));
             let end = Isometry3::from_parts(shift * start.translation, turn * start.rotation);
             let line = CartesianLine::from_isometries(
                 &start,

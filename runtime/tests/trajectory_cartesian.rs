@@ -5,8 +5,9 @@ mod support;
 
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use robodyn::trajectory::{skew, CartesianLine, Endpoint, Profile, ProfileSpec, TrajectoryError};
+use robodyn_testkit::Rng;
 use std::f64::consts::PI;
-use support::{max_abs, orthonormality_error, Rng};
+use support::{max_abs, orthonormality_error};
 
 fn rot_diff(a: &Rotation3<f64>, b: &Rotation3<f64>) -> f64 {
     max_abs(&(a.matrix() - b.matrix()))
@@ -101,7 +102,7 @@ fn check_line(
 fn random_lines_hit_both_ends_and_their_rates_match_finite_differences() {
     let mut rng = Rng::new(31);
     for n in 0..200 {
-        let (pi, pf) = (rng.vector::<3>(-1.0, 1.0), rng.vector::<3>(-1.0, 1.0));
+        let (pi, pf) = (rng.vector::<3>(1.0), rng.vector::<3>(1.0));
         let (ri, rf) = (rng.rotation(), rng.rotation());
         let l = (pf - pi).norm();
         let line = CartesianLine::new(pi, ri, pf, rf, spec(n % 4, l)).unwrap();
@@ -274,7 +275,7 @@ fn degenerate_and_invalid_lines_are_errors() {
 fn samples_are_clamped_and_finite() {
     let mut rng = Rng::new(43);
     let (pi, pf, ri, rf) =
-        (rng.vector::<3>(-1.0, 1.0), rng.vector::<3>(-1.0, 1.0), rng.rotation(), rng.rotation());
+        (rng.vector::<3>(1.0), rng.vector::<3>(1.0), rng.rotation(), rng.rotation());
     let line = CartesianLine::new(pi, ri, pf, rf, ProfileSpec::Quintic { duration: 2.0 }).unwrap();
     assert_eq!(line.sample(f64::NAN), line.sample(0.0));
     assert_eq!(line.sample(-3.0), line.sample(0.0));

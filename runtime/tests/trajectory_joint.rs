@@ -4,21 +4,21 @@ mod support;
 
 use nalgebra::SVector;
 use robodyn::trajectory::{JointQuintic, JointState, Quintic, TrajectoryError};
-use support::Rng;
+use robodyn_testkit::Rng;
 
 #[test]
 fn joint_quintic_meets_boundary_states() {
     let mut rng = Rng::new(51);
     for _ in 0..100 {
         let start = JointState {
-            q: rng.vector::<6>(-3.0, 3.0),
-            qd: rng.vector::<6>(-1.0, 1.0),
-            qdd: rng.vector::<6>(-1.0, 1.0),
+            q: rng.vector::<6>(3.0),
+            qd: rng.vector::<6>(1.0),
+            qdd: rng.vector::<6>(1.0),
         };
         let end = JointState {
-            q: rng.vector::<6>(-3.0, 3.0),
-            qd: rng.vector::<6>(-1.0, 1.0),
-            qdd: rng.vector::<6>(-1.0, 1.0),
+            q: rng.vector::<6>(3.0),
+            qd: rng.vector::<6>(1.0),
+            qdd: rng.vector::<6>(1.0),
         };
         let t = rng.uniform(0.2, 10.0);
         let j = JointQuintic::new(&start, &end, t).unwrap();
@@ -53,8 +53,7 @@ fn joint_quintic_derivatives_match_finite_differences() {
     for _ in 0..50 {
         let t = rng.uniform(0.5, 5.0);
         let j =
-            JointQuintic::rest_to_rest(&rng.vector::<6>(-3.0, 3.0), &rng.vector::<6>(-3.0, 3.0), t)
-                .unwrap();
+            JointQuintic::rest_to_rest(&rng.vector::<6>(3.0), &rng.vector::<6>(3.0), t).unwrap();
         for _ in 0..20 {
             let h = 1e-5 * t;
             let x = rng.uniform(2.0 * h, t - 2.0 * h);

@@ -4,11 +4,7 @@
 mod support;
 
 use robodyn::trajectory::{Cubic, Quintic, TrajectoryError};
-use support::Rng;
-
-fn close(a: f64, b: f64, tol: f64) -> bool {
-    (a - b).abs() <= tol * (1.0 + b.abs())
-}
+use robodyn_testkit::{close, Rng};
 
 #[test]
 fn cubic_meets_its_boundary_conditions() {
@@ -22,15 +18,15 @@ fn cubic_meets_its_boundary_conditions() {
         );
         let t = rng.uniform(0.05, 20.0);
         let c = Cubic::new(p0, v0, p1, v1, t).unwrap();
-        assert!(close(c.position(0.0), p0, 1e-12));
-        assert!(close(c.velocity(0.0), v0, 1e-12));
-        assert!(close(c.position(t), p1, 1e-12), "{} vs {}", c.position(t), p1);
-        assert!(close(c.velocity(t), v1, 1e-12));
+        assert!(close(&c.position(0.0), &p0, 1e-12));
+        assert!(close(&c.velocity(0.0), &v0, 1e-12));
+        assert!(close(&c.position(t), &p1, 1e-12), "{} vs {}", c.position(t), p1);
+        assert!(close(&c.velocity(t), &v1, 1e-12));
         // the two halves' expansions agree at the middle
         let a = c.sample(0.5 * t);
         let b = c.sample(0.5 * t * (1.0 + 1e-15));
-        assert!(close(a.position, b.position, 1e-12));
-        assert!(close(a.velocity, b.velocity, 1e-10));
+        assert!(close(&a.position, &b.position, 1e-12));
+        assert!(close(&a.velocity, &b.velocity, 1e-10));
     }
 }
 
@@ -43,17 +39,17 @@ fn quintic_meets_its_boundary_conditions() {
         let q = Quintic::new(v[0], v[1], v[2], v[3], v[4], v[5], t).unwrap();
         let s0 = q.sample(0.0);
         let s1 = q.sample(t);
-        assert!(close(s0.position, v[0], 1e-12));
-        assert!(close(s0.velocity, v[1], 1e-12));
-        assert!(close(s0.acceleration, v[2], 1e-12));
-        assert!(close(s1.position, v[3], 1e-12));
-        assert!(close(s1.velocity, v[4], 1e-12));
-        assert!(close(s1.acceleration, v[5], 1e-12));
+        assert!(close(&s0.position, &v[0], 1e-12));
+        assert!(close(&s0.velocity, &v[1], 1e-12));
+        assert!(close(&s0.acceleration, &v[2], 1e-12));
+        assert!(close(&s1.position, &v[3], 1e-12));
+        assert!(close(&s1.velocity, &v[4], 1e-12));
+        assert!(close(&s1.acceleration, &v[5], 1e-12));
         let a = q.sample(0.5 * t);
         let b = q.sample(0.5 * t * (1.0 + 1e-15));
-        assert!(close(a.position, b.position, 1e-11));
-        assert!(close(a.velocity, b.velocity, 1e-9));
-        assert!(close(a.acceleration, b.acceleration, 1e-8));
+        assert!(close(&a.position, &b.position, 1e-11));
+        assert!(close(&a.velocity, &b.velocity, 1e-9));
+        assert!(close(&a.acceleration, &b.acceleration, 1e-8));
     }
 }
 
@@ -64,11 +60,11 @@ fn quintic_rest_to_rest_is_the_textbook_polynomial() {
     for i in 0..=20 {
         let u = i as f64 / 20.0;
         let expect = p0 + (p1 - p0) * (10.0 * u.powi(3) - 15.0 * u.powi(4) + 6.0 * u.powi(5));
-        assert!(close(q.position(u * t), expect, 1e-13));
+        assert!(close(&q.position(u * t), &expect, 1e-13));
     }
     // peak acceleration 10/sqrt(3) |h| / T² at u = (3 - sqrt 3)/6
     let expect = 10.0 / 3f64.sqrt() * (p1 - p0).abs() / (t * t);
-    assert!(close(q.max_abs_acceleration(), expect, 1e-12));
+    assert!(close(&q.max_abs_acceleration(), &expect, 1e-12));
 }
 
 /// Central differences: velocity from positions, acceleration from the

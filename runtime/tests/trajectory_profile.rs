@@ -4,7 +4,7 @@
 mod support;
 
 use robodyn::trajectory::{Profile, ProfileKind, ProfileSpec, Quintic, TrajectoryError};
-use support::Rng;
+use robodyn_testkit::Rng;
 
 /// The scenario: |Pf - Pi| = 1 m in 7.29 s at 0.27 m/s peak.
 fn scenario() -> Profile {

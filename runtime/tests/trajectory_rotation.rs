@@ -5,8 +5,9 @@ mod support;
 
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 use robodyn::trajectory::{axis_angle, rodrigues, skew};
+use robodyn_testkit::Rng;
 use std::f64::consts::PI;
-use support::{max_abs, orthonormality_error, Rng};
+use support::{max_abs, orthonormality_error};
 
 #[test]
 fn rodrigues_matches_nalgebra_and_is_orthonormal() {

@@ -1,12 +1,11 @@
 //! The analysis tests' robots: D-H tables with inertial data, and `Arm`s
 //! (kinematics and the generic dynamics) built from them.
 
-use super::Rng;
-use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+use core::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 use robodyn::body::{build_bodies, gravity_in_base, BodyModel, RigidTransform};
-use robodyn::kinematics::{Kinematics, SphericalWristIk};
+use robodyn::kinematics::Kinematics;
 use robodyn::model::{Convention, Friction, Inertia, Joint, JointType, Link, Motor, Payload, Pose};
-use robodyn::nalgebra::{Isometry3, Matrix3, Rotation3, SVector, Vector3};
+use robodyn::nalgebra::Vector3;
 use robodyn::NewtonEuler;
 
 pub fn inertia(xx: f64, yy: f64, zz: f64) -> Inertia {
@@ -231,60 +230,4 @@ pub fn build<const N: usize>(
 pub fn seed_scenario_arm() -> Arm<6> {
     let base = Pose { xyz: [0.0, 0.0, 0.532], rpy: [0.0; 3] };
     build(Convention::Standard, &seed_joints(), &base, &Pose::IDENTITY)
-}
-
-/// Of the inverse-kinematics solutions of `pose`, the one with the shoulder
-/// not flipped and the elbow below the line from the shoulder (axis 2) to the
-/// wrist centre, wrist not flipped.
-pub fn elbow_down_start(ik: &SphericalWristIk, pose: &Isometry3<f64>) -> SVector<f64, 6> {
-    let solutions = ik.solve_all(pose).expect("the first pose is reachable");
-    let kin = ik.kinematics();
-    for (branch, q) in solutions.iter() {
-        if branch.shoulder_flipped || branch.wrist_flipped {
-            continue;
-        }
-        let frames = kin.frames(q);
-        let shoulder = frames[1].translation.vector;
-        let elbow = frames[2].translation.vector;
-        // Body frame 5 sits on the wrist centre, where axes 4, 5, 6 meet.
-        let wrist = frames[4].translation.vector;
-        let d = wrist - shoulder;
-        let on_line = shoulder + d * ((elbow - shoulder).dot(&d) / d.norm_squared());
-        if elbow.z < on_line.z {
-            return *q;
-        }
-    }
-    panic!("no elbow-down solution among {solutions:?}");
-}
-
-impl Rng {
-    /// A physically valid payload: positive mass, a box's principal inertia
-    /// rotated arbitrarily (so with products of inertia), an offset com.
-    pub fn payload(&mut self) -> Payload {
-        let mass = self.uniform(0.5, 10.0);
-        let (a, b, c) = (self.uniform(0.02, 0.2), self.uniform(0.02, 0.2), self.uniform(0.02, 0.2));
-        let principal = Matrix3::from_diagonal(&Vector3::new(
-            mass * (b * b + c * c) / 12.0,
-            mass * (a * a + c * c) / 12.0,
-            mass * (a * a + b * b) / 12.0,
-        ));
-        let r = Rotation3::from_euler_angles(
-            self.uniform(-PI, PI),
-            self.uniform(-1.5, 1.5),
-            self.uniform(-PI, PI),
-        );
-        let i = r.matrix() * principal * r.matrix().transpose();
-        Link {
-            mass,
-            com: [self.uniform(-0.1, 0.1), self.uniform(-0.1, 0.1), self.uniform(0.0, 0.2)],
-            inertia: Inertia {
-                xx: i[(0, 0)],
-                yy: i[(1, 1)],
-                zz: i[(2, 2)],
-                xy: i[(0, 1)],
-                xz: i[(0, 2)],
-                yz: i[(1, 2)],
-            },
-        }
-    }
 }
