@@ -86,7 +86,13 @@
 //!
 //! # Reuse
 //!
-//! [`yaml`] makes the positioned node tree, the number expressions with
+//! The loader is in layers: `node.rs` parses YAML into a positioned node
+//! tree; `reader.rs` reads that tree without knowing what it describes
+//! (checked mappings, strings, numbers with units, 3-vectors);
+//! `message.rs` words the messages (numbers, quoted text, keys, "did you
+//! mean", bad expressions, impossible inertias) without knowing YAML, so a
+//! loader for another format can word its errors alike; `schema.rs` is the
+//! robot format on top of the reader. [`yaml`] makes the positioned node tree, the number expressions with
 //! units and the field reader public, so that other YAML formats (the
 //! command line's scenario files) read numbers and report errors exactly as
 //! robot files do.
@@ -100,10 +106,12 @@ use std::vec::Vec;
 
 use crate::model::Robot;
 
-mod build;
 mod expr;
 mod inertia;
+mod message;
 mod node;
+mod reader;
+mod schema;
 pub mod yaml;
 
 /// Largest file accepted, in bytes.
@@ -197,7 +205,7 @@ impl Robot {
             return Err(LoadError::nowhere(name_for_errors, too_large(text.len())));
         }
         let root = node::parse(text, name_for_errors)?;
-        build::robot(name_for_errors, &root)
+        schema::robot(name_for_errors, &root)
     }
 }
 

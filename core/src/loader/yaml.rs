@@ -35,9 +35,10 @@
 //!   numbers, 3-vectors, poses, links (mass, com, inertia);
 //! - [`found`], [`num`]: how messages describe a node and print a number.
 
-pub use super::build::{found, num, Fields, Reader};
 pub use super::expr::{eval, Dim, ExprError, MAX_DEPTH as MAX_EXPR_DEPTH, MAX_LEN as MAX_EXPR_LEN};
+pub use super::message::num;
 pub use super::node::{Kind, Node};
+pub use super::reader::{found, Fields, Reader};
 
 use super::{too_large, LoadError, MAX_FILE_BYTES};
 

@@ -1,0 +1,387 @@
+//! The robot file's schema: from the node tree to a validated [`Robot`],
+//! with every key, type, unit, default and physical constraint of
+//! `docs/robot-description.md`. The generic reading (mappings, numbers,
+//! lists) is [`Reader`]'s; this adds the robot format's pieces (poses,
+//! links, inertias, joints) to it.
+
+use std::borrow::ToOwned;
+use std::collections::BTreeMap;
+use std::format;
+use std::string::String;
+use std::vec::Vec;
+
+use super::expr::Dim;
+use super::inertia;
+use super::message::{inertia_message, num, quote};
+use super::node::{Kind, Node};
+use super::reader::{found, Reader, R};
+use crate::model::{
+    Convention, Friction, Inertia, Joint, JointLimits, JointType, Link, Motor, Pose, Robot,
+    STANDARD_GRAVITY,
+};
+
+const TOP_KEYS: &[&str] =
+    &["name", "description", "convention", "gravity", "base", "joints", "tool", "payload"];
+const JOINT_KEYS: &[&str] =
+    &["name", "type", "a", "alpha", "d", "theta", "offset", "limits", "friction", "motor", "link"];
+const POSE_KEYS: &[&str] = &["xyz", "rpy"];
+const LIMIT_KEYS: &[&str] = &["position", "velocity", "acceleration", "effort"];
+const FRICTION_KEYS: &[&str] = &["viscous", "coulomb"];
+const MOTOR_KEYS: &[&str] = &["inertia", "gear_ratio"];
+const LINK_KEYS: &[&str] = &["mass", "com", "inertia"];
+const INERTIA_KEYS: &[&str] = &["xx", "yy", "zz", "xy", "xz", "yz"];
+
+/// Builds the robot from the document's root node.
+pub(crate) fn robot(file: &str, root: &Node) -> R<Robot> {
+    Reader::new(file).robot(root)
+}
+
+fn valid_name(s: &str) -> bool {
+    let mut chars = s.chars();
+    matches!(chars.next(), Some('a'..='z'))
+        && chars.all(|c| matches!(c, 'a'..='z' | '0'..='9' | '_'))
+}
+
+impl Reader<'_> {
+    /// A pose `{xyz, rpy}`, each defaulting to `[0, 0, 0]`.
+    pub fn pose(&self, n: &Node, path: &str) -> R<Pose> {
+        let f = self.fields(n, path, POSE_KEYS)?;
+        let mut pose = Pose::IDENTITY;
+        if let Some(x) = f.get("xyz") {
+            pose.xyz = self.vec3(x, &f.path("xyz"), Dim::Length, "[x, y, z]")?;
+        }
+        if let Some(x) = f.get("rpy") {
+            pose.rpy = self.vec3(x, &f.path("rpy"), Dim::Angle, "[roll, pitch, yaw]")?;
+        }
+        Ok(pose)
+    }
+
+    fn robot(&self, root: &Node) -> R<Robot> {
+        if root.kind == Kind::Null {
+            return Err(self.err(
+                root,
+                "the file is empty: expected a mapping with at least `name` and `joints`"
+                    .to_owned(),
+            ));
+        }
+        let f = self.fields(root, "", TOP_KEYS)?;
+
+        let name_node = self.required(&f, "name")?;
+        let name = self.string(name_node, "name", "a name matching [a-z][a-z0-9_]*")?;
+        if !valid_name(name) {
+            return Err(self.err(
+                name_node,
+                format!(
+                    "name must match [a-z][a-z0-9_]* (a lowercase letter, then lowercase \
+                     letters, digits or `_`), found {}",
+                    quote(name)
+                ),
+            ));
+        }
+
+        let description = match f.get("description") {
+            Some(n) => Some(self.string(n, "description", "text")?.to_owned()),
+            None => None,
+        };
+
+        let convention = match f.get("convention") {
+            None => Convention::Standard,
+            Some(n) => match n.text() {
+                Some("standard") => Convention::Standard,
+                Some("modified") => Convention::Modified,
+                _ => {
+                    return Err(self.err(
+                        n,
+                        format!("convention must be `standard` or `modified`, found {}", found(n)),
+                    ))
+                }
+            },
+        };
+
+        let gravity = match f.get("gravity") {
+            Some(n) => self.vec3(n, "gravity", Dim::Plain, "[x, y, z] (m/s²)")?,
+            None => STANDARD_GRAVITY,
+        };
+
+        let base = match f.get("base") {
+            Some(n) => self.pose(n, "base")?,
+            None => Pose::IDENTITY,
+        };
+
+        let joints_node = self.required(&f, "joints")?;
+        let items = match &joints_node.kind {
+            Kind::Seq(items) if !items.is_empty() => items,
+            Kind::Seq(_) => {
+                return Err(self.err(
+                    joints_node,
+                    "joints must list at least one joint, found an empty list".to_owned(),
+                ))
+            }
+            _ => {
+                return Err(self.err(
+                    joints_node,
+                    format!(
+                        "joints must be a list of joints (`- a: ...`), found {}",
+                        found(joints_node)
+                    ),
+                ))
+            }
+        };
+        let mut joints = Vec::with_capacity(items.len());
+        let mut joint_names: Vec<String> = Vec::with_capacity(items.len());
+        let mut name_index: BTreeMap<String, usize> = BTreeMap::new();
+        for (i, item) in items.iter().enumerate() {
+            let path = format!("joints[{i}]");
+            let (joint, name, name_node) = self.joint(item, &path, i)?;
+            if let Some(j) = name_index.get(&name) {
+                return Err(self.err(
+                    name_node.unwrap_or(item),
+                    format!("{path}.name `{name}` is already the name of joints[{j}]"),
+                ));
+            }
+            name_index.insert(name.clone(), i);
+            joints.push(joint);
+            joint_names.push(name);
+        }
+
+        let tool = match f.get("tool") {
+            Some(n) => self.pose(n, "tool")?,
+            None => Pose::IDENTITY,
+        };
+        let payload = match f.get("payload") {
+            Some(n) => self.link(n, "payload")?,
+            None => Link::default(),
+        };
+
+        Ok(Robot {
+            name: name.to_owned(),
+            description,
+            convention,
+            gravity,
+            base,
+            joints,
+            joint_names,
+            tool,
+            payload,
+        })
+    }
+
+    /// One joint; also its name and the node of its `name` value, if given.
+    fn joint<'n>(
+        &self,
+        n: &'n Node,
+        path: &str,
+        index: usize,
+    ) -> R<(Joint, String, Option<&'n Node>)> {
+        let f = self.fields(n, path, JOINT_KEYS)?;
+
+        let name_node = f.get("name");
+        let name = match name_node {
+            Some(nn) => {
+                let p = f.path("name");
+                let s = self.string(nn, &p, "a name matching [a-z][a-z0-9_]*")?;
+                if !valid_name(s) {
+                    return Err(self.err(
+                        nn,
+                        format!(
+                            "{p} must match [a-z][a-z0-9_]* (a lowercase letter, then lowercase \
+                             letters, digits or `_`), found {}",
+                            quote(s)
+                        ),
+                    ));
+                }
+                s.to_owned()
+            }
+            None => format!("joint{}", index + 1),
+        };
+
+        let joint_type = match f.get("type") {
+            None => JointType::Revolute,
+            Some(t) => match t.text() {
+                Some("revolute") => JointType::Revolute,
+                Some("prismatic") => JointType::Prismatic,
+                _ => {
+                    return Err(self.err(
+                        t,
+                        format!(
+                            "{} must be `revolute` or `prismatic`, found {}",
+                            f.path("type"),
+                            found(t)
+                        ),
+                    ))
+                }
+            },
+        };
+        // What `q` (and so `offset` and `limits.position`) measures.
+        let q_dim = match joint_type {
+            JointType::Revolute => Dim::Angle,
+            JointType::Prismatic => Dim::Length,
+        };
+
+        let a = self.opt_number(&f, "a", Dim::Length, 0.0)?;
+        let alpha = self.opt_number(&f, "alpha", Dim::Angle, 0.0)?;
+        let mut d = 0.0;
+        let mut theta = 0.0;
+        match joint_type {
+            JointType::Revolute => {
+                d = self.opt_number(&f, "d", Dim::Length, 0.0)?;
+                if let Some(k) = f.key_node("theta") {
+                    return Err(self.err(
+                        k,
+                        format!(
+                            "{} is only for a prismatic joint; a revolute joint has \
+                             theta = q + offset, so give a fixed angle as `offset`",
+                            f.path("theta")
+                        ),
+                    ));
+                }
+            }
+            JointType::Prismatic => {
+                theta = self.opt_number(&f, "theta", Dim::Angle, 0.0)?;
+                if let Some(dn) = f.get("d") {
+                    let p = f.path("d");
+                    let v = self.number(dn, &p, Dim::Length)?;
+                    if v != 0.0 {
+                        return Err(self.err(
+                            dn,
+                            format!(
+                                "{p} must not be set on a prismatic joint, which has \
+                                 d = q + offset; found {} m (give a fixed length as `offset`)",
+                                num(v)
+                            ),
+                        ));
+                    }
+                }
+            }
+        }
+        let offset = self.opt_number(&f, "offset", q_dim, 0.0)?;
+
+        let limits = match f.get("limits") {
+            Some(l) => self.limits(l, &f.path("limits"), q_dim)?,
+            None => JointLimits::default(),
+        };
+
+        let friction = match f.get("friction") {
+            Some(fr) => {
+                let g = self.fields(fr, &f.path("friction"), FRICTION_KEYS)?;
+                let mut friction = Friction::default();
+                if let Some(v) = g.get("viscous") {
+                    friction.viscous = self.bounded(v, &g.path("viscous"), Dim::Plain, false)?;
+                }
+                if let Some(v) = g.get("coulomb") {
+                    friction.coulomb = self.bounded(v, &g.path("coulomb"), Dim::Plain, false)?;
+                }
+                friction
+            }
+            None => Friction::default(),
+        };
+
+        let motor = match f.get("motor") {
+            Some(m) => {
+                let g = self.fields(m, &f.path("motor"), MOTOR_KEYS)?;
+                let inertia = self.bounded(
+                    self.required(&g, "inertia")?,
+                    &g.path("inertia"),
+                    Dim::Plain,
+                    false,
+                )?;
+                let gear_ratio = match g.get("gear_ratio") {
+                    Some(r) => {
+                        let p = g.path("gear_ratio");
+                        let v = self.number(r, &p, Dim::Plain)?;
+                        if v == 0.0 {
+                            return Err(self.err(r, format!("{p} must not be 0")));
+                        }
+                        v
+                    }
+                    None => 1.0,
+                };
+                Some(Motor { inertia, gear_ratio })
+            }
+            None => None,
+        };
+
+        let link = match f.get("link") {
+            Some(l) => self.link(l, &f.path("link"))?,
+            None => Link::default(),
+        };
+
+        let joint = Joint { joint_type, a, alpha, d, theta, offset, limits, friction, motor, link };
+        Ok((joint, name, name_node))
+    }
+
+    fn limits(&self, n: &Node, path: &str, q_dim: Dim) -> R<JointLimits> {
+        let f = self.fields(n, path, LIMIT_KEYS)?;
+        let mut limits = JointLimits::default();
+        if let Some(p) = f.get("position") {
+            let pp = f.path("position");
+            let Kind::Seq(items) = &p.kind else {
+                return Err(
+                    self.err(p, format!("{pp} must be a list [lower, upper], found {}", found(p)))
+                );
+            };
+            let [lo_n, hi_n] = items.as_slice() else {
+                return Err(
+                    self.err(p, format!("{pp} must be a list [lower, upper], found {}", found(p)))
+                );
+            };
+            let lo = self.number(lo_n, &format!("{pp}[0]"), q_dim)?;
+            let hi = self.number(hi_n, &format!("{pp}[1]"), q_dim)?;
+            if lo > hi {
+                return Err(self.err(
+                    p,
+                    format!(
+                        "{pp} must be [lower, upper] with lower <= upper, found lower {}{} > upper {}{}",
+                        num(lo),
+                        q_dim.si(),
+                        num(hi),
+                        q_dim.si()
+                    ),
+                ));
+            }
+            limits.position = Some([lo, hi]);
+        }
+        for (key, slot) in [
+            ("velocity", &mut limits.velocity),
+            ("acceleration", &mut limits.acceleration),
+            ("effort", &mut limits.effort),
+        ] {
+            if let Some(v) = f.get(key) {
+                *slot = Some(self.bounded(v, &f.path(key), Dim::Plain, true)?);
+            }
+        }
+        Ok(limits)
+    }
+
+    /// A `link` or the `payload`: `mass` (required, `>= 0`), `com`,
+    /// `inertia` (checked as physically possible).
+    pub fn link(&self, n: &Node, path: &str) -> R<Link> {
+        let f = self.fields(n, path, LINK_KEYS)?;
+        let mass = self.bounded(self.required(&f, "mass")?, &f.path("mass"), Dim::Mass, false)?;
+        let com = match f.get("com") {
+            Some(c) => self.vec3(c, &f.path("com"), Dim::Length, "[x, y, z]")?,
+            None => [0.0; 3],
+        };
+        let inertia = match f.get("inertia") {
+            Some(i) => self.inertia(i, &f.path("inertia"))?,
+            None => Inertia::default(),
+        };
+        Ok(Link { mass, com, inertia })
+    }
+
+    /// An inertia `{xx, yy, zz, xy, xz, yz}`, each defaulting to 0, checked
+    /// as physically possible.
+    pub fn inertia(&self, n: &Node, path: &str) -> R<Inertia> {
+        let f = self.fields(n, path, INERTIA_KEYS)?;
+        let mut v = [0.0; 6];
+        for (key, slot) in INERTIA_KEYS.iter().zip(v.iter_mut()) {
+            *slot = self.opt_number(&f, key, Dim::Plain, 0.0)?;
+        }
+        let [xx, yy, zz, xy, xz, yz] = v;
+        let i = Inertia { xx, yy, zz, xy, xz, yz };
+        match inertia::check(&i) {
+            Ok(()) => Ok(i),
+            Err(p) => Err(self.err(n, inertia_message(path, &i, p))),
+        }
+    }
+}
