@@ -88,7 +88,7 @@
 //!
 //! The loader is in layers: `node.rs` parses YAML into a positioned node
 //! tree; `reader.rs` reads that tree without knowing what it describes
-//! (checked mappings, strings, numbers with units, 3-vectors);
+//! (checked mappings, strings, keywords, lists, numbers with units);
 //! `message.rs` words the messages (numbers, quoted text, keys, "did you
 //! mean", bad expressions, impossible inertias) without knowing YAML, so a
 //! loader for another format can word its errors alike; `schema.rs` is the

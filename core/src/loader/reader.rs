@@ -1,6 +1,6 @@
 //! Typed reading of a positioned YAML [`Node`] tree, with no knowledge of
 //! what the file describes: checked mappings (unknown, duplicate and
-//! missing keys), strings, numbers with units and
+//! missing keys), strings, keywords, non-empty lists, numbers with units and
 //! bounds, 3-vectors. Every error is a [`LoadError`] at the offending node,
 //! naming the field by the `path` given (`joints[2].link.mass`).
 //!
@@ -111,6 +111,18 @@ fn radix_int(s: &str) -> Option<f64> {
         .try_fold(0.0f64, |v, c| c.to_digit(radix).map(|d| v * f64::from(radix) + f64::from(d)))
 }
 
+/// `` `a` or `b` ``, `` `a`, `b` or `c` ``: the words a keyword may be.
+fn alternatives<T>(choices: &[(&str, T)]) -> String {
+    let mut out = String::new();
+    for (i, (word, _)) in choices.iter().enumerate() {
+        if i > 0 {
+            out.push_str(if i + 1 == choices.len() { " or " } else { ", " });
+        }
+        out.push_str(&format!("`{word}`"));
+    }
+    out
+}
+
 impl<'a> Reader<'a> {
     /// A reader whose errors name the file `file`.
     pub fn new(file: &'a str) -> Self {
@@ -162,6 +174,37 @@ impl<'a> Reader<'a> {
     /// A string (plain or quoted); `what` says what was expected.
     pub fn string<'n>(&self, n: &'n Node, path: &str, what: &str) -> R<&'n str> {
         n.text().ok_or_else(|| self.err(n, format!("{path} must be {what}, found {}", found(n))))
+    }
+
+    /// One of the words `choices` lists, as the value paired with it:
+    /// `` PATH must be `a` or `b`, found ... `` otherwise.
+    pub fn keyword<T: Copy>(&self, n: &Node, path: &str, choices: &[(&str, T)]) -> R<T> {
+        let word = n.text();
+        choices.iter().find(|(w, _)| Some(*w) == word).map(|(_, v)| *v).ok_or_else(|| {
+            self.err(n, format!("{path} must be {}, found {}", alternatives(choices), found(n)))
+        })
+    }
+
+    /// A list of at least one `item`; `example` shows how an item starts
+    /// (`- a: ...`) for the message when `n` is no list.
+    pub fn non_empty_list<'n>(
+        &self,
+        n: &'n Node,
+        path: &str,
+        item: &str,
+        example: &str,
+    ) -> R<&'n [Node]> {
+        match &n.kind {
+            Kind::Seq(items) if !items.is_empty() => Ok(items),
+            Kind::Seq(_) => {
+                Err(self
+                    .err(n, format!("{path} must list at least one {item}, found an empty list")))
+            }
+            _ => Err(self.err(
+                n,
+                format!("{path} must be a list of {item}s (`{example}`), found {}", found(n)),
+            )),
+        }
     }
 
     /// A number or expression of dimension `dim`, in SI.

@@ -36,6 +36,15 @@ pub(crate) fn robot(file: &str, root: &Node) -> R<Robot> {
     Reader::new(file).robot(root)
 }
 
+/// What a joint value `q` (and so `offset` and `limits.position`) measures:
+/// an angle for a revolute joint, a length for a prismatic one.
+pub fn joint_dim(joint_type: JointType) -> Dim {
+    match joint_type {
+        JointType::Revolute => Dim::Angle,
+        JointType::Prismatic => Dim::Length,
+    }
+}
+
 fn valid_name(s: &str) -> bool {
     let mut chars = s.chars();
     matches!(chars.next(), Some('a'..='z'))
@@ -43,6 +52,22 @@ fn valid_name(s: &str) -> bool {
 }
 
 impl Reader<'_> {
+    /// A robot or joint name: text matching `[a-z][a-z0-9_]*`.
+    fn name<'n>(&self, n: &'n Node, path: &str) -> R<&'n str> {
+        let s = self.string(n, path, "a name matching [a-z][a-z0-9_]*")?;
+        if !valid_name(s) {
+            return Err(self.err(
+                n,
+                format!(
+                    "{path} must match [a-z][a-z0-9_]* (a lowercase letter, then lowercase \
+                     letters, digits or `_`), found {}",
+                    quote(s)
+                ),
+            ));
+        }
+        Ok(s)
+    }
+
     /// A pose `{xyz, rpy}`, each defaulting to `[0, 0, 0]`.
     pub fn pose(&self, n: &Node, path: &str) -> R<Pose> {
         let f = self.fields(n, path, POSE_KEYS)?;
@@ -66,18 +91,7 @@ impl Reader<'_> {
         }
         let f = self.fields(root, "", TOP_KEYS)?;
 
-        let name_node = self.required(&f, "name")?;
-        let name = self.string(name_node, "name", "a name matching [a-z][a-z0-9_]*")?;
-        if !valid_name(name) {
-            return Err(self.err(
-                name_node,
-                format!(
-                    "name must match [a-z][a-z0-9_]* (a lowercase letter, then lowercase \
-                     letters, digits or `_`), found {}",
-                    quote(name)
-                ),
-            ));
-        }
+        let name = self.name(self.required(&f, "name")?, "name")?;
 
         let description = match f.get("description") {
             Some(n) => Some(self.string(n, "description", "text")?.to_owned()),
@@ -86,16 +100,11 @@ impl Reader<'_> {
 
         let convention = match f.get("convention") {
             None => Convention::Standard,
-            Some(n) => match n.text() {
-                Some("standard") => Convention::Standard,
-                Some("modified") => Convention::Modified,
-                _ => {
-                    return Err(self.err(
-                        n,
-                        format!("convention must be `standard` or `modified`, found {}", found(n)),
-                    ))
-                }
-            },
+            Some(n) => self.keyword(
+                n,
+                "convention",
+                &[("standard", Convention::Standard), ("modified", Convention::Modified)],
+            )?,
         };
 
         let gravity = match f.get("gravity") {
@@ -108,25 +117,8 @@ impl Reader<'_> {
             None => Pose::IDENTITY,
         };
 
-        let joints_node = self.required(&f, "joints")?;
-        let items = match &joints_node.kind {
-            Kind::Seq(items) if !items.is_empty() => items,
-            Kind::Seq(_) => {
-                return Err(self.err(
-                    joints_node,
-                    "joints must list at least one joint, found an empty list".to_owned(),
-                ))
-            }
-            _ => {
-                return Err(self.err(
-                    joints_node,
-                    format!(
-                        "joints must be a list of joints (`- a: ...`), found {}",
-                        found(joints_node)
-                    ),
-                ))
-            }
-        };
+        let items =
+            self.non_empty_list(self.required(&f, "joints")?, "joints", "joint", "- a: ...")?;
         let mut joints = Vec::with_capacity(items.len());
         let mut joint_names: Vec<String> = Vec::with_capacity(items.len());
         let mut name_index: BTreeMap<String, usize> = BTreeMap::new();
@@ -177,46 +169,20 @@ impl Reader<'_> {
 
         let name_node = f.get("name");
         let name = match name_node {
-            Some(nn) => {
-                let p = f.path("name");
-                let s = self.string(nn, &p, "a name matching [a-z][a-z0-9_]*")?;
-                if !valid_name(s) {
-                    return Err(self.err(
-                        nn,
-                        format!(
-                            "{p} must match [a-z][a-z0-9_]* (a lowercase letter, then lowercase \
-                             letters, digits or `_`), found {}",
-                            quote(s)
-                        ),
-                    ));
-                }
-                s.to_owned()
-            }
+            Some(nn) => self.name(nn, &f.path("name"))?.to_owned(),
             None => format!("joint{}", index + 1),
         };
 
         let joint_type = match f.get("type") {
             None => JointType::Revolute,
-            Some(t) => match t.text() {
-                Some("revolute") => JointType::Revolute,
-                Some("prismatic") => JointType::Prismatic,
-                _ => {
-                    return Err(self.err(
-                        t,
-                        format!(
-                            "{} must be `revolute` or `prismatic`, found {}",
-                            f.path("type"),
-                            found(t)
-                        ),
-                    ))
-                }
-            },
+            Some(t) => self.keyword(
+                t,
+                &f.path("type"),
+                &[("revolute", JointType::Revolute), ("prismatic", JointType::Prismatic)],
+            )?,
         };
         // What `q` (and so `offset` and `limits.position`) measures.
-        let q_dim = match joint_type {
-            JointType::Revolute => Dim::Angle,
-            JointType::Prismatic => Dim::Length,
-        };
+        let q_dim = joint_dim(joint_type);
 
         let a = self.opt_number(&f, "a", Dim::Length, 0.0)?;
         let alpha = self.opt_number(&f, "alpha", Dim::Angle, 0.0)?;
@@ -265,11 +231,12 @@ impl Reader<'_> {
             Some(fr) => {
                 let g = self.fields(fr, &f.path("friction"), FRICTION_KEYS)?;
                 let mut friction = Friction::default();
-                if let Some(v) = g.get("viscous") {
-                    friction.viscous = self.bounded(v, &g.path("viscous"), Dim::Plain, false)?;
-                }
-                if let Some(v) = g.get("coulomb") {
-                    friction.coulomb = self.bounded(v, &g.path("coulomb"), Dim::Plain, false)?;
+                for (key, slot) in
+                    [("viscous", &mut friction.viscous), ("coulomb", &mut friction.coulomb)]
+                {
+                    if let Some(v) = g.get(key) {
+                        *slot = self.bounded(v, &g.path(key), Dim::Plain, false)?;
+                    }
                 }
                 friction
             }
@@ -315,12 +282,11 @@ impl Reader<'_> {
         let mut limits = JointLimits::default();
         if let Some(p) = f.get("position") {
             let pp = f.path("position");
-            let Kind::Seq(items) = &p.kind else {
-                return Err(
-                    self.err(p, format!("{pp} must be a list [lower, upper], found {}", found(p)))
-                );
+            let items = match &p.kind {
+                Kind::Seq(items) => items.as_slice(),
+                _ => &[],
             };
-            let [lo_n, hi_n] = items.as_slice() else {
+            let [lo_n, hi_n] = items else {
                 return Err(
                     self.err(p, format!("{pp} must be a list [lower, upper], found {}", found(p)))
                 );

@@ -32,13 +32,16 @@
 //!   [`Dim`], in SI units;
 //! - [`Reader`]: checked mappings ([`Reader::fields`], [`Fields`]: unknown
 //!   and duplicate keys rejected, with "did you mean"), required keys,
-//!   numbers, 3-vectors, poses, links (mass, com, inertia);
+//!   keywords, non-empty lists, numbers, 3-vectors, poses, links (mass,
+//!   com, inertia);
+//! - [`joint_dim`]: whether a joint value is an angle or a length;
 //! - [`found`], [`num`]: how messages describe a node and print a number.
 
 pub use super::expr::{eval, Dim, ExprError, MAX_DEPTH as MAX_EXPR_DEPTH, MAX_LEN as MAX_EXPR_LEN};
 pub use super::message::num;
 pub use super::node::{Kind, Node};
 pub use super::reader::{found, Fields, Reader};
+pub use super::schema::joint_dim;
 
 use super::{too_large, LoadError, MAX_FILE_BYTES};
 
