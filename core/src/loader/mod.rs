@@ -185,18 +185,8 @@ impl Robot {
     pub fn from_yaml_file(path: impl AsRef<Path>) -> Result<Robot, LoadError> {
         let path = path.as_ref();
         let name = path.display().to_string();
-        let bytes = read_file(path, &name)?;
-        match std::str::from_utf8(&bytes) {
-            Ok(text) => Self::from_yaml_str(text, &name),
-            Err(e) => {
-                let valid = bytes.get(..e.valid_up_to()).unwrap_or(&[]);
-                // The prefix is valid UTF-8 by construction.
-                let prefix = std::str::from_utf8(valid).unwrap_or("");
-                let line = prefix.matches('\n').count() + 1;
-                let column = prefix.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-                Err(LoadError::at(&name, line, column, "the file is not valid UTF-8".to_owned()))
-            }
-        }
+        let text = read_text_file(path, &name)?;
+        Self::from_yaml_str(&text, &name)
     }
 
     /// Loads a robot from YAML text; errors name the file `name_for_errors`.
@@ -211,6 +201,22 @@ impl Robot {
 
 fn too_large(len: usize) -> String {
     format!("the file is too large: {len} bytes (at most {MAX_FILE_BYTES})")
+}
+
+/// The text of the file at `path`, errors naming it `name`: at most
+/// [`MAX_FILE_BYTES`], and UTF-8 (an invalid byte is an error at its line
+/// and column). For any text format a loader reads.
+pub fn read_text_file(path: &Path, name: &str) -> Result<String, LoadError> {
+    let bytes = read_file(path, name)?;
+    String::from_utf8(bytes).map_err(|e| {
+        let bytes = e.as_bytes();
+        let valid = bytes.get(..e.utf8_error().valid_up_to()).unwrap_or(&[]);
+        // The prefix is valid UTF-8 by construction.
+        let prefix = std::str::from_utf8(valid).unwrap_or("");
+        let line = prefix.matches('\n').count() + 1;
+        let column = prefix.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+        LoadError::at(name, line, column, "the file is not valid UTF-8".to_owned())
+    })
 }
 
 /// The file's bytes, or why they cannot be had (as a message).
