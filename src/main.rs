@@ -54,6 +54,7 @@ enum Command {
     /// Run a scenario (robot, path, profile, loads): per-joint peak velocity,
     /// acceleration, torque, RMS torque, power and energy, as the seed paper's
     /// Table 2. Without SCENARIO, the paper's own (bundled).
+    #[command(after_help = "Scenario format: docs/scenario.md")]
     Analyze {
         /// the scenario file (default: the bundled scenarios/seed_paper.yaml)
         scenario: Option<PathBuf>,

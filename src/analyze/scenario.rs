@@ -1,47 +1,9 @@
 //! Scenario files: which robot, how it is mounted, the motion and the loads.
 //!
-//! ```yaml
-//! robot: ../robots/seed_arm.yaml         # required; relative to this file
-//! base: {xyz: [0, 0, 0.532], rpy: [0, 0, 0]}   # optional: overrides the robot's base
-//! path:                                  # required: exactly one of `line`, `joint`
-//!   line:                                # a straight Cartesian line (6R spherical-wrist arm)
-//!     from: {xyz: ["500 mm", "-500 mm", "500 mm"], rpy: [pi, 0, 0]}   # world frame
-//!     to:   {xyz: ["500 mm", "500 mm", "500 mm"], rpy: [pi, 0, 0]}
-//!     elbow: down                        # optional: down (default) | up
-//!   # joint: {from: [0, 0, ...], to: ["90 deg", ...]}   # one value per joint
-//! profile: {kind: two_segment_quintic, duration: 7.29, peak_speed: 0.27}   # required
-//! samples: 2001                          # optional, default 2001, at least 2
-//! loads:                                 # optional, default one load `unloaded`
-//!   - {name: unloaded}
-//!   - name: 5 kg
-//!     payload: {mass: 5, com: [0, 0, 0], inertia: {xx: 0, ...}}   # tool frame, as a robot file's
-//!     tool_force: [0, 0, 0]              # on the robot at the tool point, tool axes, N
-//!     tool_moment: [0, 0, 5]             # on the robot about the tool point, tool axes, N·m
-//! ```
-//!
-//! Numbers follow the robot format (`docs/robot-description.md`): YAML
-//! numbers or expressions, unit suffixes on lengths (`xyz`, `com`, prismatic
-//! joint values), angles (`rpy`, revolute joint values) and masses; every
-//! other number is SI without a suffix (`duration` s, speeds m/s or rad/s,
-//! accelerations m/s² or rad/s², forces N, moments N·m).
-//!
-//! Profiles (`kind` and its keys):
-//!
-//! | kind | keys |
-//! |---|---|
-//! | `two_segment_quintic` | `duration`, `peak_speed` (the paper's: two quintics split at T/2) |
-//! | `quintic` | `duration` |
-//! | `trapezoidal` | `peak_speed` and one of `peak_acceleration`, `duration` |
-//! | `triangular` | `duration` |
-//!
-//! A line's profile runs over its length (m; over the rotation angle in rad
-//! for a pure reorientation). A joint path's profile runs over the largest
-//! joint travel `max |to_i - from_i|`: its speed and acceleration are those
-//! of the joint that moves farthest, every joint moving in proportion.
-//!
-//! Every rejection is `FILE:LINE:COL: MESSAGE` at the offending value (the
-//! robot loader's rules and messages, through
-//! [`robodyn::loader::yaml`]).
+//! The format (every key, unit, default and profile, with examples that the
+//! tests run) is specified in `docs/scenario.md`. Every rejection is
+//! `FILE:LINE:COL: MESSAGE` at the offending value, with the robot loader's
+//! rules and messages (through [`robodyn::loader::yaml`]).
 
 use robodyn::analysis::Load;
 use robodyn::loader::yaml::{self, found, num, Dim, Fields, Kind, Node, Reader};
