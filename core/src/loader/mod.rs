@@ -86,7 +86,13 @@
 //!
 //! # Reuse
 //!
-//! [`yaml`] makes the positioned node tree, the number expressions with
+//! The loader is in layers: `node.rs` parses YAML into a positioned node
+//! tree; `reader.rs` reads that tree without knowing what it describes
+//! (checked mappings, strings, keywords, lists, numbers with units);
+//! `message.rs` words the messages (numbers, quoted text, keys, "did you
+//! mean", bad expressions, impossible inertias) without knowing YAML, so a
+//! loader for another format can word its errors alike; `schema.rs` is the
+//! robot format on top of the reader. [`yaml`] makes the positioned node tree, the number expressions with
 //! units and the field reader public, so that other YAML formats (the
 //! command line's scenario files) read numbers and report errors exactly as
 //! robot files do.
@@ -100,10 +106,12 @@ use std::vec::Vec;
 
 use crate::model::Robot;
 
-mod build;
 mod expr;
 mod inertia;
+mod message;
 mod node;
+mod reader;
+mod schema;
 pub mod yaml;
 
 /// Largest file accepted, in bytes.
@@ -177,18 +185,8 @@ impl Robot {
     pub fn from_yaml_file(path: impl AsRef<Path>) -> Result<Robot, LoadError> {
         let path = path.as_ref();
         let name = path.display().to_string();
-        let bytes = read_file(path, &name)?;
-        match std::str::from_utf8(&bytes) {
-            Ok(text) => Self::from_yaml_str(text, &name),
-            Err(e) => {
-                let valid = bytes.get(..e.valid_up_to()).unwrap_or(&[]);
-                // The prefix is valid UTF-8 by construction.
-                let prefix = std::str::from_utf8(valid).unwrap_or("");
-                let line = prefix.matches('\n').count() + 1;
-                let column = prefix.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-                Err(LoadError::at(&name, line, column, "the file is not valid UTF-8".to_owned()))
-            }
-        }
+        let text = read_text_file(path, &name)?;
+        Self::from_yaml_str(&text, &name)
     }
 
     /// Loads a robot from YAML text; errors name the file `name_for_errors`.
@@ -197,12 +195,28 @@ impl Robot {
             return Err(LoadError::nowhere(name_for_errors, too_large(text.len())));
         }
         let root = node::parse(text, name_for_errors)?;
-        build::robot(name_for_errors, &root)
+        schema::robot(name_for_errors, &root)
     }
 }
 
 fn too_large(len: usize) -> String {
     format!("the file is too large: {len} bytes (at most {MAX_FILE_BYTES})")
+}
+
+/// The text of the file at `path`, errors naming it `name`: at most
+/// [`MAX_FILE_BYTES`], and UTF-8 (an invalid byte is an error at its line
+/// and column). For any text format a loader reads.
+pub fn read_text_file(path: &Path, name: &str) -> Result<String, LoadError> {
+    let bytes = read_file(path, name)?;
+    String::from_utf8(bytes).map_err(|e| {
+        let bytes = e.as_bytes();
+        let valid = bytes.get(..e.utf8_error().valid_up_to()).unwrap_or(&[]);
+        // The prefix is valid UTF-8 by construction.
+        let prefix = std::str::from_utf8(valid).unwrap_or("");
+        let line = prefix.matches('\n').count() + 1;
+        let column = prefix.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+        LoadError::at(name, line, column, "the file is not valid UTF-8".to_owned())
+    })
 }
 
 /// The file's bytes, or why they cannot be had (as a message).
