@@ -12,6 +12,9 @@ cargo clippy --workspace --all-targets --locked -- -D warnings
 echo "== cargo test --workspace"
 cargo test --workspace --locked
 
+echo "== cargo doc (warnings, broken links included, are errors)"
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked
+
 echo "== no_std binary (tests/no_std_check)"
 # Its own workspace; share the target directory so dependencies build once.
 cargo build --manifest-path tests/no_std_check/Cargo.toml --release \

@@ -4,7 +4,7 @@
 //! one module each:
 //!
 //! 1. description -> model: `robodyn_core`'s loader and
-//!    [`BodyChain`](robodyn_core::body::BodyChain);
+//!    [`BodyChain`];
 //! 2. symbolic trace ([`trace`]): the generic Newton–Euler and
 //!    composite-rigid-body algorithms of `robodyn_core`, run on the symbolic
 //!    scalar [`expr::Sym`];
@@ -19,7 +19,7 @@
 //!    `friction`, implementing `robodyn::Dynamics<N>`.
 //!
 //! The proc-macro `#[robot_dynamics]` (crate `robodyn-macros`) and the
-//! `robodyn generate` command are thin layers over [`generate_impl`] and
+//! `robodyn generate` command are thin layers over [`GeneratedRobot`] and
 //! [`generate`]; a build script can call [`generate`] directly.
 
 pub mod emit;
