@@ -35,8 +35,27 @@ pub mod __private {
 
     /// A matrix from its columns.
     #[inline(always)]
-    pub const fn matrix<const N: usize>(columns: [[f64; N]; N]) -> SMatrix<f64, N, N> {
+    pub const fn matrix<const R: usize, const C: usize>(
+        columns: [[f64; R]; C],
+    ) -> SMatrix<f64, R, C> {
         SMatrix::from_array_storage(ArrayStorage(columns))
+    }
+
+    /// The entries of a vector, copied out (no index, so no bounds check):
+    /// generated code reads its inputs through this rather than through
+    /// nalgebra's storage.
+    #[inline(always)]
+    pub const fn entries<const N: usize>(vector: &SVector<f64, N>) -> [f64; N] {
+        let [column] = vector.data.0;
+        column
+    }
+
+    /// 1, -1, or 0 for zero and NaN, branch-free: the sign in
+    /// [`robodyn_core::dynamics::friction_torque`], which generated code
+    /// writes out.
+    #[inline(always)]
+    pub fn sign(x: f64) -> f64 {
+        f64::from(u8::from(x > 0.0)) - f64::from(u8::from(x < 0.0))
     }
 
     /// `(sin x, cos x)` within 1 ulp of `libm::sincos` and faster
