@@ -4,11 +4,13 @@
 //! once (or a `sin_cos`) gets a name, a node used once is written inline
 //! where it is used, with exactly the parentheses that keep the graph's
 //! evaluation order (so the generated code rounds like the graph). Only
-//! nodes that reach an output are written.
+//! nodes that reach an output are written. The operations are counted as
+//! they are written, so the counts are those of the emitted code.
 
 use crate::expr::{Graph, Input, Node, NodeId};
 use crate::stats::OpCounts;
-use std::collections::BTreeMap;
+use crate::usage::Usage;
+use std::collections::BTreeSet;
 use std::fmt::Write as _;
 
 /// Operator precedence of an emitted expression, to place parentheses.
@@ -24,50 +26,80 @@ enum Precedence {
 pub struct EmittedBody {
     /// `let` statements, one per line
     pub statements: String,
-    /// one expression per output entry
+    /// one expression per output entry; with [`Outputs::Bound`], a name or
+    /// a constant
     pub outputs: Vec<String>,
     /// operations in the emitted code
     pub counts: OpCounts,
-    /// the input variables the outputs depend on
-    pub inputs: std::collections::BTreeSet<(Input, usize)>,
+    /// the input variables the emitted code reads
+    pub inputs: BTreeSet<(Input, usize)>,
+}
+
+/// How [`emit_body`] hands back the outputs.
+#[derive(Clone, Copy, Debug)]
+pub enum Outputs<'a> {
+    /// as expressions, for the caller to place (each written once there)
+    Inline,
+    /// each operation bound by a `let` to the name at its index, where it
+    /// is computed, for a caller that refers to entries more than once (a
+    /// symmetric matrix); entries that are one node are bound once, to the
+    /// first entry's name, and entries that are no operation (a constant)
+    /// are handed back as written
+    Bound(&'a [String]),
+}
+
+/// The parameter an input is read from: `q`, `qd` or `qdd`.
+pub fn parameter_name(input: Input) -> &'static str {
+    match input {
+        Input::Position => "q",
+        Input::Velocity => "qd",
+        Input::Acceleration => "qdd",
+    }
 }
 
 /// Names for the input variables: `q0`, `qd0`, `qdd0`, ...
 pub fn input_name(input: Input, index: usize) -> String {
-    match input {
-        Input::Position => format!("q{index}"),
-        Input::Velocity => format!("qd{index}"),
-        Input::Acceleration => format!("qdd{index}"),
-    }
+    format!("{}{index}", parameter_name(input))
 }
 
-/// Emits the nodes that `outputs` need.
-pub fn emit_body(graph: &Graph, outputs: &[NodeId]) -> EmittedBody {
+/// Emits the nodes that `outputs` need, naming the `robodyn` crate
+/// `runtime` (`::robodyn` unless renamed).
+pub fn emit_body(
+    graph: &Graph,
+    outputs: &[NodeId],
+    binding: Outputs<'_>,
+    runtime: &str,
+) -> EmittedBody {
     let nodes = graph.nodes();
-    // Uses of each node by reachable nodes and by the outputs.
-    let mut reachable = vec![false; nodes.len()];
-    let mut uses = vec![0u32; nodes.len()];
-    for &out in outputs {
-        reachable[out as usize] = true;
-        uses[out as usize] += 1;
-    }
-    for id in (0..nodes.len()).rev() {
-        if !reachable[id] {
-            continue;
-        }
-        for operand in nodes[id].operands() {
-            reachable[operand as usize] = true;
-            uses[operand as usize] += 1;
-        }
-    }
-
-    let mut counts = OpCounts::default();
-    let mut names: Vec<Option<String>> = vec![None; nodes.len()];
+    let usage = Usage::of(graph, outputs);
+    let reachable = |id: NodeId| usage.reachable[id as usize];
+    let mut uses = usage.uses.clone();
+    let mut writer = Writer {
+        graph,
+        runtime,
+        names: vec![None; nodes.len()],
+        counts: OpCounts::default(),
+        inputs: BTreeSet::new(),
+    };
     let mut statements = String::new();
-    // One sin_cos per argument, named after it when it is a joint variable.
-    let mut trig: BTreeMap<NodeId, (String, String)> = BTreeMap::new();
     let mut temporaries = 0usize;
-    let mut inputs = std::collections::BTreeSet::new();
+    // The name each bound output node gets: its first entry's.
+    let mut bound: Vec<Option<&str>> = vec![None; nodes.len()];
+    if let Outputs::Bound(names) = binding {
+        for (&out, name) in outputs.iter().zip(names).rev() {
+            bound[out as usize] = Some(name);
+        }
+    }
+    let used = |node: Node| graph.find(node).is_some_and(reachable);
+    // `(s, c)` for a `sin_cos` of `arg`, `_`-prefixed where unused.
+    let trig_binding = |arg: NodeId| {
+        let name = |node: Node, sine: bool| {
+            format!("{}{}", if used(node) { "" } else { "_" }, trig_name(graph, sine, arg))
+        };
+        (name(Node::Sin(arg), true), name(Node::Cos(arg), false))
+    };
+    // The arguments whose sin_cos has been written.
+    let mut angles_written = BTreeSet::new();
 
     // The joint angles whose sine or cosine the outputs need. When there are
     // several and each is a function of the inputs alone (`q_i` or
@@ -76,7 +108,7 @@ pub fn emit_body(graph: &Graph, outputs: &[NodeId]) -> EmittedBody {
     // to vectorise).
     let mut angles: Vec<NodeId> = Vec::new();
     for (id, node) in nodes.iter().enumerate() {
-        if let (true, Node::Sin(arg) | Node::Cos(arg)) = (reachable[id], *node) {
+        if let (true, Node::Sin(arg) | Node::Cos(arg)) = (usage.reachable[id], *node) {
             if !angles.contains(&arg) {
                 angles.push(arg);
             }
@@ -85,18 +117,13 @@ pub fn emit_body(graph: &Graph, outputs: &[NodeId]) -> EmittedBody {
     if angles.len() >= 2 && angles.iter().all(|&a| inputs_only(graph, a)) {
         let (mut sines, mut cosines, mut arguments) = (Vec::new(), Vec::new(), Vec::new());
         for &arg in &angles {
-            let stem = angle_stem(graph, arg);
-            let sin_used = graph_find(graph, Node::Sin(arg), &reachable);
-            let cos_used = graph_find(graph, Node::Cos(arg), &reachable);
-            let sin_name = format!("{}s{stem}", if sin_used { "" } else { "_" });
-            let cos_name = format!("{}c{stem}", if cos_used { "" } else { "_" });
-            sines.push(sin_name.clone());
-            cosines.push(cos_name.clone());
-            arguments.push(expression(graph, arg, &names, Precedence::Sum).0);
-            trig.insert(arg, (sin_name, cos_name));
+            let (sine, cosine) = trig_binding(arg);
             // The argument is written inside the call; its sine and cosine no
             // longer use it, so it is not bound to a name for them.
-            uses[arg as usize] -= u32::from(sin_used) + u32::from(cos_used);
+            uses[arg as usize] -= u32::from(used(Node::Sin(arg))) + u32::from(used(Node::Cos(arg)));
+            sines.push(sine);
+            cosines.push(cosine);
+            arguments.push(writer.expression(arg, Precedence::Sum).0);
         }
         if angles.len() % 2 == 1 {
             sines.push("_".into());
@@ -105,61 +132,57 @@ pub fn emit_body(graph: &Graph, outputs: &[NodeId]) -> EmittedBody {
         }
         let _ = writeln!(
             statements,
-            "let ([{}], [{}]) = ::robodyn::__private::sin_cos_n([{}]);",
+            "let ([{}], [{}]) = {runtime}::__private::sin_cos_n([{}]);",
             sines.join(", "),
             cosines.join(", "),
             arguments.join(", ")
         );
-        counts.trig += angles.len();
+        writer.counts.trig += angles.len();
+        angles_written.extend(angles);
     }
 
     for id in 0..nodes.len() {
-        if !reachable[id] {
+        if !usage.reachable[id] {
             continue;
         }
-        let node = nodes[id];
-        match node {
-            Node::Constant(_) => {}
-            Node::Variable(input, index) => {
-                inputs.insert((input, index));
-                names[id] = Some(input_name(input, index));
-            }
+        match nodes[id] {
+            Node::Constant(_) | Node::Variable(..) => {}
             Node::Sin(arg) | Node::Cos(arg) => {
-                if let std::collections::btree_map::Entry::Vacant(slot) = trig.entry(arg) {
-                    let stem = angle_stem(graph, arg);
-                    let sin_used = graph_find(graph, Node::Sin(arg), &reachable);
-                    let cos_used = graph_find(graph, Node::Cos(arg), &reachable);
-                    let sin_name = format!("{}s{stem}", if sin_used { "" } else { "_" });
-                    let cos_name = format!("{}c{stem}", if cos_used { "" } else { "_" });
-                    let argument = expression(graph, arg, &names, Precedence::Sum).0;
+                if angles_written.insert(arg) {
+                    let (sine, cosine) = trig_binding(arg);
+                    let argument = writer.expression(arg, Precedence::Sum).0;
                     let _ = writeln!(
                         statements,
-                        "let ({sin_name}, {cos_name}) = ::robodyn::__private::sin_cos({argument});"
+                        "let ({sine}, {cosine}) = {runtime}::__private::sin_cos({argument});"
                     );
-                    counts.trig += 1;
-                    slot.insert((sin_name, cos_name));
+                    writer.counts.trig += 1;
                 }
-                let (s, c) = &trig[&arg];
-                names[id] = Some(if matches!(node, Node::Sin(_)) { s.clone() } else { c.clone() });
             }
-            Node::Add(..) | Node::Sub(..) => counts.add += 1,
-            Node::Mul(..) => counts.mul += 1,
-            Node::Neg(..) => counts.neg += 1,
-        }
-        let is_operation =
-            matches!(node, Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(..));
-        if is_operation && uses[id] > 1 {
-            let value = expression(graph, id as NodeId, &names, Precedence::Sum).0;
-            let name = format!("x{temporaries}");
-            temporaries += 1;
-            let _ = writeln!(statements, "let {name} = {value};");
-            names[id] = Some(name);
+            Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(_) | Node::Sign(_) => {
+                let name = match bound[id] {
+                    Some(name) => name.to_string(),
+                    None if uses[id] > 1 => {
+                        temporaries += 1;
+                        format!("x{}", temporaries - 1)
+                    }
+                    None => continue,
+                };
+                let value = writer.expression(id as NodeId, Precedence::Sum).0;
+                let _ = writeln!(statements, "let {name} = {value};");
+                writer.names[id] = Some(name);
+            }
         }
     }
 
-    let outputs =
-        outputs.iter().map(|&out| expression(graph, out, &names, Precedence::Sum).0).collect();
-    EmittedBody { statements, outputs, counts, inputs }
+    // Bound outputs are named by now, except those that are no operation
+    // (a constant, an input, a sine), which are written as they are.
+    let outputs = outputs.iter().map(|&out| writer.expression(out, Precedence::Sum).0).collect();
+    EmittedBody { statements, outputs, counts: writer.counts, inputs: writer.inputs }
+}
+
+/// `s1`, `c1`: the name of the sine or cosine of `arg`, by [`angle_stem`].
+fn trig_name(graph: &Graph, sine: bool, arg: NodeId) -> String {
+    format!("{}{}", if sine { "s" } else { "c" }, angle_stem(graph, arg))
 }
 
 /// `i` for `q_i` or `q_i + offset`, else `_ID`: the suffix of `s`/`c` names.
@@ -182,13 +205,9 @@ fn inputs_only(graph: &Graph, id: NodeId) -> bool {
         Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
             inputs_only(graph, a) && inputs_only(graph, b)
         }
-        Node::Neg(a) => inputs_only(graph, a),
+        Node::Neg(a) | Node::Sign(a) => inputs_only(graph, a),
         Node::Sin(_) | Node::Cos(_) => false,
     }
-}
-
-fn graph_find(graph: &Graph, node: Node, reachable: &[bool]) -> bool {
-    graph.nodes().iter().enumerate().any(|(id, n)| *n == node && reachable[id])
 }
 
 /// `f64` literal that reads back to exactly `value`.
@@ -201,51 +220,68 @@ pub fn literal(value: f64) -> String {
     }
 }
 
-/// The expression of `id` (inline unless named), parenthesised for a
-/// context that needs at least precedence `context`.
-fn expression(
-    graph: &Graph,
-    id: NodeId,
-    names: &[Option<String>],
-    context: Precedence,
-) -> (String, Precedence) {
-    let (text, precedence) = if let Some(name) = &names[id as usize] {
-        (name.clone(), Precedence::Atom)
-    } else {
-        match graph.node(id) {
-            Node::Constant(bits) => {
-                let value = f64::from_bits(bits);
-                let p = if value < 0.0 { Precedence::Unary } else { Precedence::Atom };
-                (literal(value), p)
+/// Writes expressions, counting the operations it writes and the inputs it
+/// reads.
+struct Writer<'a> {
+    graph: &'a Graph,
+    runtime: &'a str,
+    /// the `let` name of each node bound so far
+    names: Vec<Option<String>>,
+    counts: OpCounts,
+    inputs: BTreeSet<(Input, usize)>,
+}
+
+impl Writer<'_> {
+    /// The expression of `id` (inline unless named), parenthesised for a
+    /// context that needs at least precedence `context`.
+    fn expression(&mut self, id: NodeId, context: Precedence) -> (String, Precedence) {
+        let (text, precedence) = if let Some(name) = &self.names[id as usize] {
+            (name.clone(), Precedence::Atom)
+        } else {
+            match self.graph.node(id) {
+                Node::Constant(bits) => {
+                    let value = f64::from_bits(bits);
+                    let p = if value < 0.0 { Precedence::Unary } else { Precedence::Atom };
+                    (literal(value), p)
+                }
+                Node::Variable(input, index) => {
+                    self.inputs.insert((input, index));
+                    (input_name(input, index), Precedence::Atom)
+                }
+                // Bound by their `sin_cos` statement, written before any use.
+                Node::Sin(a) => (trig_name(self.graph, true, a), Precedence::Atom),
+                Node::Cos(a) => (trig_name(self.graph, false, a), Precedence::Atom),
+                Node::Add(a, b) | Node::Sub(a, b) => {
+                    self.counts.add += 1;
+                    let op = if matches!(self.graph.node(id), Node::Add(..)) { "+" } else { "-" };
+                    let left = self.expression(a, Precedence::Sum).0;
+                    // The right operand of + or - keeps its own grouping.
+                    let right = self.expression(b, Precedence::Product).0;
+                    (format!("{left} {op} {right}"), Precedence::Sum)
+                }
+                Node::Mul(a, b) => {
+                    self.counts.mul += 1;
+                    let left = self.expression(a, Precedence::Product).0;
+                    let right = self.expression(b, Precedence::Unary).0;
+                    (format!("{left} * {right}"), Precedence::Product)
+                }
+                Node::Neg(a) => {
+                    self.counts.neg += 1;
+                    let inner = self.expression(a, Precedence::Atom).0;
+                    (format!("-{inner}"), Precedence::Unary)
+                }
+                Node::Sign(a) => {
+                    // One subtraction of the two comparisons' 0 or 1.
+                    self.counts.add += 1;
+                    let inner = self.expression(a, Precedence::Sum).0;
+                    (format!("{}::__private::sign({inner})", self.runtime), Precedence::Atom)
+                }
             }
-            Node::Variable(input, index) => (input_name(input, index), Precedence::Atom),
-            Node::Add(a, b) | Node::Sub(a, b) => {
-                let op = if matches!(graph.node(id), Node::Add(..)) { "+" } else { "-" };
-                let left = expression(graph, a, names, Precedence::Sum).0;
-                // The right operand of + or - keeps its own grouping.
-                let right = expression(graph, b, names, Precedence::Product).0;
-                (format!("{left} {op} {right}"), Precedence::Sum)
-            }
-            Node::Mul(a, b) => {
-                let left = expression(graph, a, names, Precedence::Product).0;
-                let right = expression(graph, b, names, Precedence::Unary).0;
-                (format!("{left} * {right}"), Precedence::Product)
-            }
-            Node::Neg(a) => {
-                let inner = expression(graph, a, names, Precedence::Atom).0;
-                (format!("-{inner}"), Precedence::Unary)
-            }
-            // Sin and Cos are always named by their sin_cos statement.
-            Node::Sin(a) | Node::Cos(a) => {
-                let inner = expression(graph, a, names, Precedence::Sum).0;
-                let part = if matches!(graph.node(id), Node::Sin(_)) { 0 } else { 1 };
-                (format!("::robodyn::__private::sin_cos({inner}).{part}"), Precedence::Atom)
-            }
+        };
+        if precedence < context {
+            (format!("({text})"), Precedence::Atom)
+        } else {
+            (text, precedence)
         }
-    };
-    if precedence < context {
-        (format!("({text})"), Precedence::Atom)
-    } else {
-        (text, precedence)
     }
 }

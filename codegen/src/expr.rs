@@ -53,6 +53,9 @@ pub enum Node {
     Sin(NodeId),
     /// `cos a`
     Cos(NodeId),
+    /// `sign a`: 1, -1, or 0 for zero (either sign) and NaN, as in
+    /// [`robodyn_core::dynamics::friction_torque`]
+    Sign(NodeId),
 }
 
 impl Node {
@@ -61,7 +64,7 @@ impl Node {
         let (a, b) = match self {
             Node::Constant(_) | Node::Variable(..) => (None, None),
             Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => (Some(a), Some(b)),
-            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => (Some(a), None),
+            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) | Node::Sign(a) => (Some(a), None),
         };
         a.into_iter().chain(b)
     }
@@ -83,6 +86,11 @@ impl Graph {
     /// The node behind an id.
     pub fn node(&self, id: NodeId) -> Node {
         self.nodes[id as usize]
+    }
+
+    /// The id of `node`, if the graph has it.
+    pub fn find(&self, node: Node) -> Option<NodeId> {
+        self.lookup.get(&node).copied()
     }
 
     /// The value of a constant node.
@@ -376,6 +384,14 @@ impl Graph {
         (self.intern(Node::Sin(a)), self.intern(Node::Cos(a)))
     }
 
+    /// `sign a`.
+    pub fn sign(&mut self, a: NodeId) -> NodeId {
+        match self.constant_value(a) {
+            Some(x) => self.constant(sign(x)),
+            None => self.intern(Node::Sign(a)),
+        }
+    }
+
     /// Evaluates the nodes `outputs` with the given inputs.
     pub fn evaluate(&self, outputs: &[NodeId], input: impl Fn(Input, usize) -> f64) -> Vec<f64> {
         let mut values = vec![0.0; self.nodes.len()];
@@ -390,10 +406,16 @@ impl Graph {
                 Node::Neg(a) => -v(a),
                 Node::Sin(a) => v(a).sin(),
                 Node::Cos(a) => v(a).cos(),
+                Node::Sign(a) => sign(v(a)),
             };
         }
         outputs.iter().map(|&id| values[id as usize]).collect()
     }
+}
+
+/// 1, -1, or 0 for zero and NaN: the sign of the Coulomb friction term.
+fn sign(x: f64) -> f64 {
+    f64::from(u8::from(x > 0.0)) - f64::from(u8::from(x < 0.0))
 }
 
 thread_local! {
@@ -407,7 +429,14 @@ fn with_graph<R>(f: impl FnOnce(&mut Graph) -> R) -> R {
 /// Runs `f` on a fresh graph and returns the graph with `f`'s result.
 /// Traces on one thread must not nest.
 pub fn trace<R>(f: impl FnOnce() -> R) -> (Graph, R) {
-    with_graph(|graph| *graph = Graph::default());
+    trace_onto(Graph::default(), f)
+}
+
+/// Runs `f` on `graph`, extended by the nodes `f` builds (its node ids stay
+/// valid), and returns it with `f`'s result. Traces on one thread must not
+/// nest.
+pub fn trace_onto<R>(graph: Graph, f: impl FnOnce() -> R) -> (Graph, R) {
+    with_graph(|current| *current = graph);
     let result = f();
     let graph = with_graph(std::mem::take);
     (graph, result)
@@ -421,6 +450,11 @@ impl Sym {
     /// `input[index]` as a symbol.
     pub fn variable(input: Input, index: usize) -> Sym {
         Sym(with_graph(|g| g.variable(input, index)))
+    }
+
+    /// `sign self` (not part of [`Scalar`]: only friction needs it).
+    pub fn sign(self) -> Sym {
+        Sym(with_graph(|g| g.sign(self.0)))
     }
 }
 

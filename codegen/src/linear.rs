@@ -13,9 +13,11 @@
 //! fewer operations than the one it came from.
 
 use crate::expr::{Graph, Node, NodeId};
+use crate::usage::{Usage, NO_USER};
 use robodyn_core::scalar::snap_unit;
 use std::collections::{BTreeMap, HashMap, HashSet};
 
+/// An old node not built yet.
 const UNSET: NodeId = NodeId::MAX;
 
 /// At most this many rebuilds (each is kept only if it saves operations).
@@ -49,37 +51,6 @@ pub fn cost(graph: &Graph, outputs: &[NodeId]) -> usize {
             reachable && matches!(node, Node::Add(..) | Node::Sub(..) | Node::Mul(..))
         })
         .count()
-}
-
-/// Which nodes the outputs need, how often each is used, and by whom.
-struct Usage {
-    reachable: Vec<bool>,
-    /// uses by reachable nodes and by the outputs
-    uses: Vec<u32>,
-    /// the last user found (the only one when `uses == 1`; `UNSET` for an output)
-    user: Vec<NodeId>,
-}
-
-impl Usage {
-    fn of(graph: &Graph, outputs: &[NodeId]) -> Usage {
-        let n = graph.nodes().len();
-        let mut usage = Usage { reachable: vec![false; n], uses: vec![0; n], user: vec![UNSET; n] };
-        for &out in outputs {
-            usage.reachable[out as usize] = true;
-            usage.uses[out as usize] += 1;
-        }
-        for id in (0..n).rev() {
-            if !usage.reachable[id] {
-                continue;
-            }
-            for operand in graph.nodes()[id].operands() {
-                usage.reachable[operand as usize] = true;
-                usage.uses[operand as usize] += 1;
-                usage.user[operand as usize] = id as NodeId;
-            }
-        }
-        usage
-    }
 }
 
 /// Whether a node is a sum, difference, negation or constant multiple.
@@ -138,7 +109,7 @@ impl Rebuild<'_> {
                 let user = usage.user[id];
                 usage.reachable[id]
                     && usage.uses[id] == 1
-                    && user != UNSET
+                    && user != NO_USER
                     && is_linear(old, user)
                     && matches!(
                         old.node(id as NodeId),
@@ -162,7 +133,8 @@ impl Rebuild<'_> {
                 // The operand of a product that only a sum uses.
                 let user = usage.user[id];
                 let fresh = built as usize >= before;
-                if fresh && usage.uses[id] == 1 && user != UNSET && rebuild.inlined[user as usize] {
+                if fresh && usage.uses[id] == 1 && user != NO_USER && rebuild.inlined[user as usize]
+                {
                     rebuild.exclusive.insert(built);
                 } else {
                     rebuild.exclusive.remove(&built);
@@ -185,6 +157,7 @@ impl Rebuild<'_> {
             Node::Variable(input, index) => self.new.variable(input, index),
             Node::Sin(a) => self.new.sin_cos(self.get(a)).0,
             Node::Cos(a) => self.new.sin_cos(self.get(a)).1,
+            Node::Sign(a) => self.new.sign(self.get(a)),
             Node::Mul(a, b) if !is_linear(self.old, id) => self.new.mul(self.get(a), self.get(b)),
             _ => {
                 let mut form = Form::default();

@@ -3,15 +3,16 @@
 /// Arithmetic operations in one generated function.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct OpCounts {
-    /// additions and subtractions
+    /// additions and subtractions (a `sign` counts as one: the difference
+    /// of its two comparisons)
     pub add: usize,
     /// multiplications
     pub mul: usize,
-    /// divisions (the Newton–Euler recursion has none)
+    /// divisions (none yet: no generated function divides)
     pub div: usize,
     /// `sin_cos` calls (one sine and one cosine each)
     pub trig: usize,
-    /// square roots (none)
+    /// square roots (none yet)
     pub sqrt: usize,
     /// negations (a sign flip; not counted in `total`)
     pub neg: usize,

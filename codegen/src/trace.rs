@@ -9,11 +9,14 @@
 //! regrouping of [`robodyn_core::gravity`] (exact, and far cheaper than
 //! tracing Newton–Euler with `qd = qdd = 0`).
 //!
-//! Every function is traced on the robot's base parameters
+//! Every rigid-body function is traced on the robot's base parameters
 //! ([`robodyn_core::base_parameters`]) and its finished graph goes through
-//! [`crate::linear`].
+//! [`crate::linear`]. Friction is the one formula written here:
+//! [`robodyn_core::dynamics::friction_torque`] takes `f64` only (its sign is
+//! a comparison), so the `friction` here spells out the same operations on
+//! [`Sym`].
 
-use crate::expr::{trace, Graph, Input, NodeId, Sym};
+use crate::expr::{trace, trace_onto, Graph, Input, NodeId, Sym};
 use robodyn_core::base_parameters;
 use robodyn_core::body::BodyModel;
 use robodyn_core::crba::{self, CrbaWork};
@@ -33,7 +36,7 @@ pub struct Traced {
 /// Which of the dynamics functions to trace.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Function {
-    /// `M qdd + V + G` (rigid body and reflected motor inertia; friction is emitted separately)
+    /// `M qdd + V + G + friction` (reflected motor inertia included)
     InverseDynamics,
     /// `M(q)`, row-major
     MassMatrix,
@@ -41,6 +44,8 @@ pub enum Function {
     Coriolis,
     /// `G(q)`
     Gravity,
+    /// `viscous * qd + coulomb * sign(qd)`
+    Friction,
 }
 
 fn variables(input: Input, n: usize) -> Vec<Sym> {
@@ -49,45 +54,83 @@ fn variables(input: Input, n: usize) -> Vec<Sym> {
 
 /// Traces one function of a body chain with base-frame `gravity`.
 ///
-/// The bodies are first regrouped into base parameters
+/// The rigid-body terms are traced on the robot's base parameters
 /// ([`robodyn_core::base_parameters`]): the same torques, fewer nonzero
-/// constants, so fewer operations survive constant folding.
+/// constants, so fewer operations survive constant folding. Friction is
+/// per joint, traced as [`robodyn_core::dynamics::friction_torque`]
+/// computes it, and added to inverse dynamics after [`crate::linear`], so
+/// that it keeps the generic solver's rounding.
 pub fn trace_function(bodies: &[BodyModel], gravity: [f64; 3], function: Function) -> Traced {
     let n = bodies.len();
-    let mut regrouped = bodies.to_vec();
-    base_parameters::regroup(&mut regrouped);
-    let bodies = &regrouped[..];
-    let (graph, outputs) = trace(|| {
-        let q = variables(Input::Position, n);
-        if function == Function::Gravity {
+    match function {
+        Function::InverseDynamics => {
+            let rigid = rigid_body(bodies, |bodies, q| {
+                let (qd, qdd) = (variables(Input::Velocity, n), variables(Input::Acceleration, n));
+                let terms =
+                    Terms { qd: Some(&qd[..]), qdd: Some(&qdd[..]), gravity: Some(gravity) };
+                newton_euler(bodies, q, terms)
+            });
+            let (graph, outputs) = trace_onto(rigid.graph, || {
+                let friction = friction(bodies, &variables(Input::Velocity, n));
+                let rigid = rigid.outputs.iter().map(|&tau| Sym(tau));
+                rigid.zip(friction).map(|(rigid, friction)| (rigid + friction).0).collect()
+            });
+            Traced { graph, outputs }
+        }
+        Function::Coriolis => rigid_body(bodies, |bodies, q| {
+            let qd = variables(Input::Velocity, n);
+            newton_euler(bodies, q, Terms { qd: Some(&qd[..]), qdd: None, gravity: None })
+        }),
+        Function::Gravity => rigid_body(bodies, |bodies, q| {
             let mut work = vec![GravityWork::<Sym>::new(); n];
             let mut tau = vec![Sym::zero(); n];
-            gravity::gravity_torques(bodies, &q, gravity, &mut work, &mut tau);
-            return tau.into_iter().map(|s| s.0).collect();
-        }
-        if function == Function::MassMatrix {
+            gravity::gravity_torques(bodies, q, gravity, &mut work, &mut tau);
+            tau
+        }),
+        Function::MassMatrix => rigid_body(bodies, |bodies, q| {
             let mut work = vec![CrbaWork::<Sym>::new(); n];
             let mut mass = vec![Sym::zero(); n * n];
-            crba::mass_matrix(bodies, &q, &mut work, &mut mass);
-            return mass.into_iter().map(|s| s.0).collect::<Vec<_>>();
+            crba::mass_matrix(bodies, q, &mut work, &mut mass);
+            mass
+        }),
+        Function::Friction => {
+            let (graph, friction) = trace(|| friction(bodies, &variables(Input::Velocity, n)));
+            Traced { graph, outputs: friction.into_iter().map(|s| s.0).collect() }
         }
-        let qd = variables(Input::Velocity, n);
-        let qdd = variables(Input::Acceleration, n);
-        let terms = match function {
-            Function::InverseDynamics => {
-                Terms { qd: Some(&qd[..]), qdd: Some(&qdd[..]), gravity: Some(gravity) }
-            }
-            Function::Coriolis => Terms { qd: Some(&qd[..]), qdd: None, gravity: None },
-            Function::Gravity | Function::MassMatrix => {
-                Terms { qd: None, qdd: None, gravity: Some(gravity) }
-            }
-        };
-        let mut work = vec![RneaWork::<Sym>::new(); n];
-        let mut tau = vec![Sym::zero(); n];
-        rnea::rnea(bodies, &q, terms, &mut work, &mut tau);
-        tau.into_iter().map(|s| s.0).collect()
+    }
+}
+
+/// `terms(base parameters, q)` traced, then through [`crate::linear`].
+fn rigid_body(
+    bodies: &[BodyModel],
+    terms: impl FnOnce(&[BodyModel], &[Sym]) -> Vec<Sym>,
+) -> Traced {
+    let mut regrouped = bodies.to_vec();
+    base_parameters::regroup(&mut regrouped);
+    let (graph, outputs) = trace(|| {
+        let q = variables(Input::Position, bodies.len());
+        terms(&regrouped, &q).into_iter().map(|s| s.0).collect()
     });
     // Sums collected across the whole trace, now that use counts are known.
     let (graph, outputs) = crate::linear::optimize(graph, outputs);
     Traced { graph, outputs }
+}
+
+/// `tau` of Newton–Euler with the given terms.
+fn newton_euler(bodies: &[BodyModel], q: &[Sym], terms: Terms<'_, Sym>) -> Vec<Sym> {
+    let mut work = vec![RneaWork::<Sym>::new(); bodies.len()];
+    let mut tau = vec![Sym::zero(); bodies.len()];
+    rnea::rnea(bodies, q, terms, &mut work, &mut tau);
+    tau
+}
+
+/// The friction torque of each joint at velocities `qd`.
+fn friction(bodies: &[BodyModel], qd: &[Sym]) -> Vec<Sym> {
+    bodies
+        .iter()
+        .zip(qd)
+        .map(|(body, &qd)| {
+            Sym::constant(body.viscous) * qd + Sym::constant(body.coulomb) * qd.sign()
+        })
+        .collect()
 }

@@ -6,7 +6,8 @@ use robodyn_codegen::expr::Input;
 use robodyn_codegen::trace::{trace_function, Function};
 use robodyn_core::body::build_bodies;
 use robodyn_core::crba::{self, CrbaWork};
-use robodyn_core::model::{Convention, Inertia, Joint, JointType, Link, Motor, Pose};
+use robodyn_core::dynamics::friction_torque;
+use robodyn_core::model::{Convention, Friction, Inertia, Joint, JointType, Link, Motor, Pose};
 use robodyn_core::rnea::{self, RneaWork, Terms};
 use robodyn_core::BodyModel;
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -47,20 +48,35 @@ fn joint() -> impl Strategy<Value = Joint> {
         prop_oneof![Just(0.0), -1.0..1.0f64],
         (0.0..5.0f64, prop::array::uniform3(-0.3..0.3f64), inertia()),
         prop::option::of((0.0..1e-3f64, -100.0..100.0f64)),
+        // none, viscous only, Coulomb only, or both
+        (prop_oneof![Just(0.0), 0.0..10.0f64], prop_oneof![Just(0.0), 0.0..10.0f64]),
     )
-        .prop_map(|(prismatic, a, alpha, d, theta, offset, (mass, com, inertia), motor)| {
-            Joint {
-                joint_type: if prismatic { JointType::Prismatic } else { JointType::Revolute },
+        .prop_map(
+            |(
+                prismatic,
                 a,
                 alpha,
-                d: if prismatic { 0.0 } else { d },
-                theta: if prismatic { theta } else { 0.0 },
+                d,
+                theta,
                 offset,
-                motor: motor.map(|(inertia, gear_ratio)| Motor { inertia, gear_ratio }),
-                link: Link { mass, com, inertia },
-                ..Joint::default()
-            }
-        })
+                (mass, com, inertia),
+                motor,
+                (viscous, coulomb),
+            )| {
+                Joint {
+                    joint_type: if prismatic { JointType::Prismatic } else { JointType::Revolute },
+                    a,
+                    alpha,
+                    d: if prismatic { 0.0 } else { d },
+                    theta: if prismatic { theta } else { 0.0 },
+                    offset,
+                    motor: motor.map(|(inertia, gear_ratio)| Motor { inertia, gear_ratio }),
+                    link: Link { mass, com, inertia },
+                    friction: Friction { viscous, coulomb },
+                    ..Joint::default()
+                }
+            },
+        )
 }
 
 fn robot() -> impl Strategy<Value = (Convention, Vec<Joint>, Vec<[f64; 3]>)> {
@@ -105,8 +121,11 @@ proptest! {
             rnea::rnea(&bodies, &q, terms, &mut work, &mut tau);
             tau
         };
+        let friction: Vec<f64> =
+            bodies.iter().zip(&qd).map(|(b, &qd)| friction_torque(b.viscous, b.coulomb, qd)).collect();
+        let rigid = numeric(Terms { qd: Some(&qd), qdd: Some(&qdd), gravity: Some(gravity) });
         let cases = [
-            (Function::InverseDynamics, numeric(Terms { qd: Some(&qd), qdd: Some(&qdd), gravity: Some(gravity) })),
+            (Function::InverseDynamics, rigid.iter().zip(&friction).map(|(r, f)| r + f).collect()),
             (Function::Coriolis, numeric(Terms { qd: Some(&qd), qdd: None, gravity: None })),
             (Function::Gravity, numeric(Terms { qd: None, qdd: None, gravity: Some(gravity) })),
             (Function::MassMatrix, {
@@ -115,6 +134,7 @@ proptest! {
                 crba::mass_matrix(&bodies, &q, &mut work, &mut m);
                 m
             }),
+            (Function::Friction, friction.clone()),
         ];
         for (function, expected) in cases {
             let traced = trace_function(&bodies, gravity, function);

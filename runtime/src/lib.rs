@@ -24,7 +24,6 @@ pub use robodyn_macros::robot_dynamics;
 #[doc(hidden)]
 pub mod __private {
     pub use nalgebra::{ArrayStorage, SMatrix, SVector};
-    pub use robodyn_core::dynamics::friction_torque;
     pub use robodyn_core::Dynamics;
 
     /// A vector from its entries.

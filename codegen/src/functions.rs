@@ -1,0 +1,119 @@
+//! The table of generated functions: what each one is called, what it
+//! reads, what it traces and what it returns. [`crate::GeneratedRobot`]
+//! emits the table's rows in order, one `impl` block per trait; a new
+//! function is a new row (and, if it traces something new, a new
+//! [`Function`]).
+
+use crate::expr::Input;
+use crate::trace::Function;
+
+/// A trait of the `robodyn` crate that generated code implements, as
+/// `impl runtime::Trait<N> for Robot`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Trait {
+    /// `robodyn::Dynamics<N>`
+    Dynamics,
+}
+
+impl Trait {
+    /// The trait's name in the `robodyn` crate.
+    pub fn name(self) -> &'static str {
+        match self {
+            Trait::Dynamics => "Dynamics",
+        }
+    }
+}
+
+/// One dimension of an output.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dim {
+    /// the robot's number of joints `N`
+    Joints,
+    /// a size of its own (6 for a twist, 4 for a homogeneous transform)
+    Fixed(usize),
+}
+
+impl Dim {
+    /// The size for a robot with `joints` joints.
+    pub fn size(self, joints: usize) -> usize {
+        match self {
+            Dim::Joints => joints,
+            Dim::Fixed(size) => size,
+        }
+    }
+}
+
+/// What a generated function returns, and how the traced outputs map to it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    /// a vector, one traced output per entry
+    Vector(Dim),
+    /// a symmetric `N x N` matrix, traced in full, row-major; the upper
+    /// triangle is bound to names once and mirrored
+    Symmetric,
+    /// a general `rows x columns` matrix, traced row-major
+    Matrix(Dim, Dim),
+}
+
+/// One row of the table.
+#[derive(Clone, Copy, Debug)]
+pub struct FunctionSpec {
+    /// the method's name in its trait
+    pub name: &'static str,
+    /// what it computes, opening its doc comment
+    pub doc: &'static str,
+    /// the trait it belongs to
+    pub trait_: Trait,
+    /// its parameters after `&self`, in order, each a `&SVector<f64, N>`
+    pub inputs: &'static [Input],
+    /// what to trace
+    pub traced: Function,
+    /// what it returns
+    pub shape: Shape,
+}
+
+use Input::{Acceleration, Position, Velocity};
+
+/// Every generated function, in the order the code lists them.
+pub const FUNCTIONS: &[FunctionSpec] = &[
+    FunctionSpec {
+        name: "inverse_dynamics",
+        doc: "`M(q) qdd + V(q, qd) + G(q) + friction(qd)`",
+        trait_: Trait::Dynamics,
+        inputs: &[Position, Velocity, Acceleration],
+        traced: Function::InverseDynamics,
+        shape: Shape::Vector(Dim::Joints),
+    },
+    FunctionSpec {
+        name: "mass_matrix",
+        doc: "Mass matrix `M(q)` (symmetric, reflected motor inertia included)",
+        trait_: Trait::Dynamics,
+        inputs: &[Position],
+        traced: Function::MassMatrix,
+        shape: Shape::Symmetric,
+    },
+    FunctionSpec {
+        name: "coriolis",
+        doc: "Coriolis and centrifugal torques `V(q, qd)`",
+        trait_: Trait::Dynamics,
+        inputs: &[Position, Velocity],
+        traced: Function::Coriolis,
+        shape: Shape::Vector(Dim::Joints),
+    },
+    FunctionSpec {
+        name: "gravity",
+        doc: "Gravity torques `G(q)`",
+        trait_: Trait::Dynamics,
+        inputs: &[Position],
+        traced: Function::Gravity,
+        shape: Shape::Vector(Dim::Joints),
+    },
+    FunctionSpec {
+        name: "friction",
+        doc: "Joint friction `viscous * qd + coulomb * sign(qd)`",
+        trait_: Trait::Dynamics,
+        inputs: &[Velocity],
+        traced: Function::Friction,
+        shape: Shape::Vector(Dim::Joints),
+    },
+];
