@@ -1,0 +1,106 @@
+//! What the emitted text says about itself: the operation counts in its doc
+//! comments and stats are the operations written in it, and it names the
+//! runtime crate by the path it was given.
+
+use robodyn_codegen::GeneratedRobot;
+use robodyn_core::Robot;
+
+/// Every robot in `robots/`, and `frictions`.
+fn robots() -> Vec<(String, Robot)> {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots");
+    let mut robots: Vec<(String, Robot)> = std::fs::read_dir(dir)
+        .expect("robots/ is readable")
+        .map(|entry| entry.expect("directory entry").path())
+        .filter(|path| path.extension().is_some_and(|e| e == "yaml"))
+        .map(|path| {
+            let robot = Robot::from_yaml_file(&path).expect("robot loads");
+            (path.display().to_string(), robot)
+        })
+        .collect();
+    assert!(robots.len() >= 5, "robots/ has {} robot files", robots.len());
+    robots.push(("frictions".into(), frictions()));
+    robots
+}
+
+/// Three joints: viscous friction only, Coulomb only, both.
+fn frictions() -> Robot {
+    let joint = |friction: &str| {
+        format!(
+            "  - {{type: revolute, a: 0.3, alpha: pi/2, d: 0.1, friction: {friction},\n\
+             \x20    link: {{mass: 1.0, com: [0.1, 0, 0], inertia: {{xx: 0.01, yy: 0.01, zz: 0.01}}}}}}\n"
+        )
+    };
+    let yaml = format!(
+        "name: frictions\nconvention: standard\ngravity: [0, 0, -9.81]\njoints:\n{}{}{}",
+        joint("{viscous: 0.5, coulomb: 0}"),
+        joint("{viscous: 0, coulomb: 1.5}"),
+        joint("{viscous: 0.25, coulomb: 2.0}"),
+    );
+    Robot::from_yaml_str(&yaml, "frictions.yaml").expect("frictions loads")
+}
+
+/// Additions, multiplications and `sin_cos` lanes written in a function's
+/// code (unformatted: binary operators between spaces, one statement a line).
+fn written_operations(code: &str) -> (usize, usize, usize) {
+    let body: Vec<&str> = code
+        .lines()
+        .map(str::trim)
+        .filter(|line| !line.starts_with("///") && !line.starts_with("#["))
+        .collect();
+    let count =
+        |pattern: &str| body.iter().map(|line| line.matches(pattern).count()).sum::<usize>();
+    // `sign(x)` is the difference of two comparisons.
+    let additions = count(" + ") + count(" - ") + count("__private::sign(");
+    let mut angles = count("__private::sin_cos(");
+    for line in &body {
+        if let Some((_, rest)) = line.split_once("__private::sin_cos_n([") {
+            let arguments = rest.split_once("])").expect("sin_cos_n arguments close").0;
+            // The padding lane is no angle.
+            angles += arguments.split(", ").filter(|a| *a != "0.0").count();
+        }
+    }
+    (additions, count(" * "), angles)
+}
+
+#[test]
+fn counts_are_the_operations_written() {
+    for (file, robot) in robots() {
+        let generated = GeneratedRobot::new(&robot, &file);
+        assert_eq!(generated.functions.len(), 5, "{file}");
+        for f in &generated.functions {
+            let c = f.counts;
+            let (add, mul, trig) = written_operations(&f.code);
+            assert_eq!((c.add, c.mul, c.trig), (add, mul, trig), "{file}: {}", f.name);
+            let stated = format!("/// {} additions, {} multiplications,", c.add, c.mul);
+            assert!(f.code.contains(&stated), "{file}: {} states other counts", f.name);
+        }
+    }
+}
+
+#[test]
+fn friction_costs_what_its_terms_need() {
+    let generated = GeneratedRobot::new(&frictions(), "frictions.yaml");
+    let friction = generated.functions.iter().find(|f| f.name == "friction").expect("friction");
+    // viscous * qd: 1 product; coulomb * sign(qd): 1 product and the sign's
+    // subtraction; both: 2 products, the sign and their sum.
+    assert_eq!((friction.counts.add, friction.counts.mul), (1 + 2, 1 + 1 + 2));
+}
+
+#[test]
+fn generated_code_names_the_given_runtime_path() {
+    let robot =
+        Robot::from_yaml_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/puma560.yaml"))
+            .expect("puma560 loads");
+    let generated = GeneratedRobot::with_runtime_path(&robot, "puma560.yaml", "::my_robodyn");
+    let code = generated.impl_items("Puma560");
+    assert!(!code.contains("::robodyn"), "the default path is still named");
+    assert!(code.contains("impl ::my_robodyn::Dynamics<6> for Puma560 {"));
+    let private = code.matches("__private::").count();
+    assert!(private > 0);
+    assert_eq!(code.matches("::my_robodyn::__private::").count(), private);
+    // Still Rust, and a whole file names the crate in its doc link too.
+    syn::parse_file(&code).expect("the code parses");
+    let file = generated.file().expect("formats");
+    assert!(file.contains("implements [`my_robodyn::Dynamics`]"));
+    assert!(!file.contains("::robodyn"));
+}
