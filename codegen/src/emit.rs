@@ -71,9 +71,9 @@ pub fn emit_body(
     runtime: &str,
 ) -> EmittedBody {
     let nodes = graph.nodes();
-    let usage = Usage::of(graph, outputs);
-    let reachable = |id: NodeId| usage.reachable[id as usize];
-    let mut uses = usage.uses.clone();
+    // `uses` is adjusted below for the angles a `sin_cos_n` call reads.
+    let Usage { reachable, mut uses, .. } = Usage::of(graph, outputs);
+    let is_reachable = |id: NodeId| reachable[id as usize];
     let mut writer = Writer {
         graph,
         runtime,
@@ -90,7 +90,7 @@ pub fn emit_body(
             bound[out as usize] = Some(name);
         }
     }
-    let used = |node: Node| graph.find(node).is_some_and(reachable);
+    let used = |node: Node| graph.find(node).is_some_and(is_reachable);
     // `(s, c)` for a `sin_cos` of `arg`, `_`-prefixed where unused.
     let trig_binding = |arg: NodeId| {
         let name = |node: Node, sine: bool| {
@@ -108,7 +108,7 @@ pub fn emit_body(
     // to vectorise).
     let mut angles: Vec<NodeId> = Vec::new();
     for (id, node) in nodes.iter().enumerate() {
-        if let (true, Node::Sin(arg) | Node::Cos(arg)) = (usage.reachable[id], *node) {
+        if let (true, Node::Sin(arg) | Node::Cos(arg)) = (reachable[id], *node) {
             if !angles.contains(&arg) {
                 angles.push(arg);
             }
@@ -142,7 +142,7 @@ pub fn emit_body(
     }
 
     for id in 0..nodes.len() {
-        if !usage.reachable[id] {
+        if !reachable[id] {
             continue;
         }
         match nodes[id] {
