@@ -4,6 +4,7 @@ use crate::body::BodyModel;
 use crate::crba::{self, CrbaWork};
 use crate::gravity::{self, GravityWork};
 use crate::rnea::{self, RneaWork, Terms};
+use crate::Scalar;
 use nalgebra::{SMatrix, SVector};
 
 /// The dynamics of an `N`-joint robot in state-space form,
@@ -152,15 +153,11 @@ impl<const N: usize> Dynamics<N> for NewtonEuler<N> {
     }
 }
 
-/// `viscous * qd + coulomb * sign(qd)`, with `sign(0) = sign(NaN) = 0`.
-///
-/// Branch-free: the sign of a velocity is as good as random to a branch
-/// predictor, and a mispredicted branch per joint would cost more than the
-/// rest of the friction model.
+/// `viscous * qd + coulomb * sign(qd)`, with `sign(0) = sign(NaN) = 0`
+/// ([`Scalar::sign`], branch-free on `f64`).
 #[inline(always)]
-pub fn friction_torque(viscous: f64, coulomb: f64, qd: f64) -> f64 {
-    let sign = f64::from(u8::from(qd > 0.0)) - f64::from(u8::from(qd < 0.0));
-    viscous * qd + coulomb * sign
+pub fn friction_torque<S: Scalar>(viscous: f64, coulomb: f64, qd: S) -> S {
+    S::constant(viscous) * qd + S::constant(coulomb) * qd.sign()
 }
 
 /// The generic solver sized at run time, for tools that meet robots with any

@@ -36,6 +36,10 @@ pub trait Scalar:
     /// `(sin self, cos self)`. Called once per revolute joint angle.
     fn sin_cos(self) -> (Self, Self);
 
+    /// 1, -1, or 0 for zero (and NaN): the sign in Coulomb friction. Its
+    /// derivative is taken as 0 everywhere.
+    fn sign(self) -> Self;
+
     /// `[(sin a, cos a), (sin b, cos b)]`: two joints' angles at once, for a
     /// scalar that can do them together (two SIMD lanes for `f64`).
     #[inline(always)]
@@ -65,6 +69,11 @@ impl Scalar for f64 {
         crate::trig::sin_cos(self)
     }
 
+    #[inline(always)]
+    fn sign(self) -> Self {
+        sign(self)
+    }
+
     /// [`crate::trig::sin_cos_n`] of the two, bit-identical to two
     /// [`crate::trig::sin_cos`] calls.
     #[inline(always)]
@@ -72,6 +81,14 @@ impl Scalar for f64 {
         let ([sin_a, sin_b], [cos_a, cos_b]) = crate::trig::sin_cos_n([a, b]);
         [(sin_a, cos_a), (sin_b, cos_b)]
     }
+}
+
+/// 1, -1, or 0 for zero and NaN, branch-free: the sign of a velocity is as
+/// good as random to a branch predictor, and a mispredicted branch per
+/// joint would cost more than the rest of the friction model.
+#[inline(always)]
+pub fn sign(x: f64) -> f64 {
+    f64::from(u8::from(x > 0.0)) - f64::from(u8::from(x < 0.0))
 }
 
 /// `(sin x, cos x)` of a *model constant* (a D-H twist or a fixed joint angle),

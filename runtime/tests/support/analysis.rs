@@ -3,11 +3,11 @@
 
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 use robodyn::body::{build_bodies, gravity_in_base, BodyModel};
-use robodyn::Transform;
 use robodyn::kinematics::Kinematics;
 use robodyn::model::{Convention, Friction, Inertia, Joint, JointType, Link, Motor, Payload, Pose};
 use robodyn::nalgebra::Vector3;
 use robodyn::NewtonEuler;
+use robodyn::Transform;
 
 pub fn inertia(xx: f64, yy: f64, zz: f64) -> Inertia {
     Inertia { xx, yy, zz, ..Inertia::default() }
