@@ -10,15 +10,16 @@
 //!
 //! Benchmarks (each one whole path of 2,001 samples):
 //!
-//! - `analysis/default`: `PathAnalysis::run_cartesian` with the three loads
-//!   of Table 2 (unloaded, 5 kg + 5 N·m, 10 kg + 10 N·m);
+//! - `analysis/default`: `PathAnalysis::run` on a `LineSampler` with the
+//!   three loads of Table 2 (unloaded, 5 kg + 5 N·m, 10 kg + 10 N·m), the
+//!   loop `robodyn analyze` runs;
 //! - `analysis/sampling`: the `CartesianSampler` alone (inverse kinematics,
 //!   joint rates, Jacobian), no dynamics;
 //! - `analysis/solve_near`: `SphericalWristIk::solve_near` alone, on the
 //!   path's poses.
 
 use criterion::Criterion;
-use robodyn::analysis::{CartesianSampler, Load, PathAnalysis};
+use robodyn::analysis::{CartesianSampler, LineSampler, Load, LoadCase, PathAnalysis};
 use robodyn::kinematics::{Kinematics, SphericalWristIk};
 use robodyn::nalgebra::{Isometry3, Rotation3, SVector, Vector3};
 use robodyn::trajectory::{CartesianLine, Profile};
@@ -76,19 +77,19 @@ fn main() {
         .sample_size(50)
         .configure_from_args();
     let s = scenario();
-    let analysis = PathAnalysis::new(&SeedArm, s.loads, s.gravity_world);
+    let analysis = PathAnalysis::new(&SeedArm, s.gravity_world);
     assert_eq!(analysis.samples, SAMPLES);
+    let run = || {
+        let mut cases = s.loads.map(LoadCase::new);
+        let mut path = LineSampler::new(black_box(&s.line), &s.ik, black_box(&s.start));
+        analysis.run(&mut path, &mut cases, |_| {}).expect("the scenario runs");
+        cases
+    };
     // Sanity: the run succeeds before it is timed.
-    analysis.run_cartesian(&s.line, &s.ik, &s.start, |_| {}).expect("the scenario runs");
+    run();
 
     let mut group = c.benchmark_group("analysis");
-    group.bench_function("default", |b| {
-        b.iter(|| {
-            analysis
-                .run_cartesian(black_box(&s.line), &s.ik, black_box(&s.start), |_| {})
-                .expect("the scenario runs")
-        })
-    });
+    group.bench_function("default", |b| b.iter(run));
 
     let times: Vec<f64> =
         (0..SAMPLES).map(|k| analysis.sample_time(s.line.duration(), k)).collect();

@@ -328,9 +328,9 @@ fn outward_step<
     // Linear acceleration of this origin, still in parent axes.
     let mut accel_parent = accel;
     if VELOCITY && !FROM_BASE {
-        accel_parent = accel_parent + spin.apply(o);
+        accel_parent += spin.apply(o);
     } else if moving && !FROM_BASE {
-        accel_parent = accel_parent + omega_dot.cross(&o);
+        accel_parent += omega_dot.cross(&o);
     }
     let omega_in = if VELOCITY && !FROM_BASE { step.to_body(omega) } else { omega };
     let omega_dot_in = if moving && !FROM_BASE { step.to_body(omega_dot) } else { omega_dot };
@@ -340,10 +340,10 @@ fn outward_step<
         // 2 w x (qd z) + qdd z
         if VELOCITY && !FROM_BASE {
             let two_qd = qd + qd;
-            accel = accel + Vector3::new(omega.y * two_qd, -(omega.x * two_qd), zero);
+            accel += Vector3::new(omega.y * two_qd, -(omega.x * two_qd), zero);
         }
         if ACCELERATION {
-            accel.z = accel.z + qdd;
+            accel.z += qdd;
         }
     } else {
         if VELOCITY && FROM_BASE {
@@ -359,7 +359,7 @@ fn outward_step<
         if ACCELERATION && FROM_BASE {
             omega_dot.z = qdd;
         } else if ACCELERATION {
-            omega_dot.z = omega_dot.z + qdd;
+            omega_dot.z += qdd;
         }
     }
     let h = constant_vector(body.first_moment);
@@ -373,18 +373,17 @@ fn outward_step<
     let mut spin = spin;
     if VELOCITY {
         spin = Spin::new(omega, omega_dot);
-        force = force + spin.apply(h);
+        force += spin.apply(h);
         // The products form folds to three multiplications for a diagonal
         // inertia; on f64, where nothing folds, `I w` and a cross product
         // are fewer instructions (callgrind counts both).
-        moment = moment
-            + if S::FOLDS_CONSTANTS {
-                spin.gyroscopic(&body.inertia)
-            } else {
-                omega.cross(&(inertia * omega))
-            };
+        moment += if S::FOLDS_CONSTANTS {
+            spin.gyroscopic(&body.inertia)
+        } else {
+            omega.cross(&(inertia * omega))
+        };
     } else if moving {
-        force = force + omega_dot.cross(&h);
+        force += omega_dot.cross(&h);
     }
     *motion = Motion { omega, omega_dot, spin, accel };
     RneaWork { step, force, moment }
