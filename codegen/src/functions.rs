@@ -13,6 +13,8 @@ use crate::trace::Function;
 pub enum Trait {
     /// `robodyn::Dynamics<N>`
     Dynamics,
+    /// `robodyn::ToolKinematics<N>`
+    ToolKinematics,
 }
 
 impl Trait {
@@ -20,6 +22,7 @@ impl Trait {
     pub fn name(self) -> &'static str {
         match self {
             Trait::Dynamics => "Dynamics",
+            Trait::ToolKinematics => "ToolKinematics",
         }
     }
 }
@@ -53,6 +56,9 @@ pub enum Shape {
     Symmetric,
     /// a general `rows x columns` matrix, traced row-major
     Matrix(Dim, Dim),
+    /// a rigid transform as an `Isometry3<f64>`, traced as its rotation
+    /// matrix row-major and then its translation
+    Pose,
 }
 
 /// One row of the table.
@@ -115,5 +121,29 @@ pub const FUNCTIONS: &[FunctionSpec] = &[
         inputs: &[Velocity],
         traced: Function::Friction,
         shape: Shape::Vector(Dim::Joints),
+    },
+    FunctionSpec {
+        name: "tool_pose",
+        doc: "The tool frame in the world (the file's base and tool included)",
+        trait_: Trait::ToolKinematics,
+        inputs: &[Position],
+        traced: Function::ToolPose,
+        shape: Shape::Pose,
+    },
+    FunctionSpec {
+        name: "tool_jacobian",
+        doc: "The geometric Jacobian at the tool point (rows `vx vy vz wx wy wz`, world axes)",
+        trait_: Trait::ToolKinematics,
+        inputs: &[Position],
+        traced: Function::ToolJacobian,
+        shape: Shape::Matrix(Dim::Fixed(6), Dim::Joints),
+    },
+    FunctionSpec {
+        name: "tool_bias_acceleration",
+        doc: "`Jd(q, qd) qd`, the tool's acceleration at `qdd = 0` (world axes)",
+        trait_: Trait::ToolKinematics,
+        inputs: &[Position, Velocity],
+        traced: Function::ToolBiasAcceleration,
+        shape: Shape::Vector(Dim::Fixed(6)),
     },
 ];

@@ -17,8 +17,10 @@
 //! 4. emit ([`emit`], [`generate`]): flat, `no_std`, allocation-free Rust,
 //!    one function per row of the table [`functions::FUNCTIONS`]
 //!    (`inverse_dynamics`, `mass_matrix`, `coriolis`, `gravity` and
-//!    `friction`, implementing `robodyn::Dynamics<N>`), its operation
-//!    counts taken as it is written.
+//!    `friction`, implementing `robodyn::Dynamics<N>`; `tool_pose`,
+//!    `tool_jacobian` and `tool_bias_acceleration`, implementing
+//!    `robodyn::ToolKinematics<N>`), its operation counts taken as it is
+//!    written.
 //!
 //! Both [`linear`] and [`emit`] read use counts from one pass ([`usage`]).
 //!
@@ -118,7 +120,7 @@ impl GeneratedRobot {
         let functions = FUNCTIONS
             .iter()
             .map(|spec| {
-                let traced = trace_function(&chain.bodies, chain.gravity, spec.traced);
+                let traced = trace_function(&chain, spec.traced);
                 emit_function(spec, &traced, &context)
             })
             .collect();
@@ -252,6 +254,15 @@ fn emit_function(spec: &FunctionSpec, traced: &Traced, context: &Context<'_>) ->
             let result =
                 matrix_literal(runtime, rows, columns, |i, j| &body.outputs[i * columns + j]);
             (body, context.matrix_type(rows, columns), result)
+        }
+        Shape::Pose => {
+            let body = emit_body(graph, outputs, Outputs::Inline, runtime);
+            let rotation = matrix_literal(runtime, 3, 3, |i, j| &body.outputs[i * 3 + j]);
+            let result = format!(
+                "{runtime}::__private::isometry({rotation}, {runtime}::__private::vector([{}]))",
+                body.outputs[9..12].join(", ")
+            );
+            (body, format!("{runtime}::__private::Isometry3<f64>"), result)
         }
     };
     let counts = body.counts;

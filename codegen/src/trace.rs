@@ -16,12 +16,15 @@
 
 use crate::expr::{trace, trace_onto, Graph, Input, NodeId, Sym};
 use robodyn_core::base_parameters;
-use robodyn_core::body::BodyModel;
+use robodyn_core::body::{BodyChain, BodyModel};
 use robodyn_core::crba::{self, CrbaWork};
 use robodyn_core::dynamics::friction_torque;
 use robodyn_core::gravity::{self, GravityWork};
+use robodyn_core::kinematics;
+use robodyn_core::nalgebra::Vector6;
 use robodyn_core::num_traits::Zero;
 use robodyn_core::rnea::{self, RneaWork, Terms};
+use robodyn_core::Transform;
 
 /// One traced function: its graph and the node of each output entry.
 #[derive(Clone, Debug)]
@@ -45,13 +48,20 @@ pub enum Function {
     Gravity,
     /// `viscous * qd + coulomb * sign(qd)`
     Friction,
+    /// the tool frame in the world: its rotation row-major, then its translation
+    ToolPose,
+    /// the tool Jacobian, `6 x N` row-major
+    ToolJacobian,
+    /// `Jd(q, qd) qd`, 6 entries
+    ToolBiasAcceleration,
 }
 
 fn variables(input: Input, n: usize) -> Vec<Sym> {
     (0..n).map(|i| Sym::variable(input, i)).collect()
 }
 
-/// Traces one function of a body chain with base-frame `gravity`.
+/// Traces one function of a body chain (with its base-frame gravity, its
+/// base and its tool).
 ///
 /// The rigid-body terms are traced on the robot's base parameters
 /// ([`robodyn_core::base_parameters`]): the same torques, fewer nonzero
@@ -59,7 +69,8 @@ fn variables(input: Input, n: usize) -> Vec<Sym> {
 /// per joint, traced as [`robodyn_core::dynamics::friction_torque`]
 /// computes it, and added to inverse dynamics after [`crate::linear`], so
 /// that it keeps the generic solver's rounding.
-pub fn trace_function(bodies: &[BodyModel], gravity: [f64; 3], function: Function) -> Traced {
+pub fn trace_function(chain: &BodyChain, function: Function) -> Traced {
+    let (bodies, gravity) = (&chain.bodies[..], chain.gravity);
     let n = bodies.len();
     match function {
         Function::InverseDynamics => {
@@ -96,7 +107,45 @@ pub fn trace_function(bodies: &[BodyModel], gravity: [f64; 3], function: Functio
             let (graph, friction) = trace(|| friction(bodies, &variables(Input::Velocity, n)));
             Traced { graph, outputs: friction.into_iter().map(|s| s.0).collect() }
         }
+        Function::ToolPose => tool_kinematics(chain, |_, _, tool| {
+            let r = &tool.rotation;
+            let rows = (0..3).flat_map(|i| (0..3).map(move |j| r[(i, j)]));
+            rows.chain(tool.translation.iter().copied()).collect()
+        }),
+        Function::ToolJacobian => tool_kinematics(chain, |frames, _, tool| {
+            let mut columns = vec![Vector6::zeros(); n];
+            kinematics::jacobian(bodies, frames, &tool.translation, &mut columns);
+            (0..6).flat_map(|row| columns.iter().map(move |c| c[row])).collect()
+        }),
+        Function::ToolBiasAcceleration => tool_kinematics(chain, |frames, q, tool| {
+            let qd = variables(Input::Velocity, q.len());
+            kinematics::bias_acceleration(bodies, frames, &tool.translation, &qd)
+                .iter()
+                .copied()
+                .collect()
+        }),
     }
+}
+
+/// `outputs(body frames, q, tool frame)` of the forward kinematics of
+/// [`robodyn_core::kinematics`] (the file's base and tool included),
+/// traced, then through [`crate::linear`]. The true inertial parameters do
+/// not enter, so no regrouping.
+fn tool_kinematics(
+    chain: &BodyChain,
+    outputs: impl FnOnce(&[Transform<Sym>], &[Sym], &Transform<Sym>) -> Vec<Sym>,
+) -> Traced {
+    let n = chain.bodies.len();
+    let (graph, outputs) = trace(|| {
+        let q = variables(Input::Position, n);
+        let base = Transform::constant(&chain.base);
+        let mut frames = vec![Transform::identity(); n];
+        kinematics::body_frames(&chain.bodies, &base, &q, &mut frames);
+        let tool = kinematics::tool_frame(&frames, &base, &Transform::constant(&chain.tool));
+        outputs(&frames, &q, &tool).into_iter().map(|s| s.0).collect()
+    });
+    let (graph, outputs) = crate::linear::optimize(graph, outputs);
+    Traced { graph, outputs }
 }
 
 /// `terms(base parameters, q)` traced, then through [`crate::linear`].

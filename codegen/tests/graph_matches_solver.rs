@@ -5,12 +5,15 @@ use proptest::prelude::*;
 use robodyn_codegen::expr::Input;
 use robodyn_codegen::trace::{trace_function, Function};
 use robodyn_core::body::build_bodies;
+use robodyn_core::body::BodyChain;
 use robodyn_core::crba::{self, CrbaWork};
 use robodyn_core::dynamics::friction_torque;
+use robodyn_core::kinematics;
 use robodyn_core::model::{Convention, Friction, Inertia, Joint, JointType, Link, Motor, Pose};
 use robodyn_core::nalgebra::Rotation3;
+use robodyn_core::nalgebra::Vector6;
 use robodyn_core::rnea::{self, RneaWork, Terms};
-use robodyn_core::BodyModel;
+use robodyn_core::{BodyModel, Transform};
 use robodyn_testkit::{close, principal_moments, rotated_inertia};
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -94,8 +97,10 @@ proptest! {
         let n = joints.len();
         let payload = Link { mass: 1.5, com: [0.01, 0.02, 0.05], inertia: Inertia { xx: 0.01, yy: 0.01, zz: 0.01, ..Inertia::default() } };
         let mut bodies = vec![BodyModel::EMPTY; n];
-        build_bodies(convention, &joints, &Pose { xyz: [0.0, 0.0, 0.1], rpy: [0.3, 0.0, 0.0] }, &payload, &mut bodies);
+        let tool = build_bodies(convention, &joints, &Pose { xyz: [0.0, 0.0, 0.1], rpy: [0.3, 0.0, 0.0] }, &payload, &mut bodies);
         let gravity = [0.3, -1.0, -9.81];
+        let base = Transform::from_pose(&Pose { xyz: [0.1, -0.2, 0.3], rpy: [0.2, -0.4, 1.0] });
+        let chain = BodyChain { bodies: bodies.clone(), gravity, base, tool };
         // Deterministic state from the three seed vectors.
         let q: Vec<f64> = (0..n).map(|i| seeds[0][i % 3] * (i as f64 + 1.0).sin()).collect();
         let qd: Vec<f64> = (0..n).map(|i| seeds[1][i % 3] + 0.1 * i as f64).collect();
@@ -115,6 +120,15 @@ proptest! {
         let friction: Vec<f64> =
             bodies.iter().zip(&qd).map(|(b, &qd)| friction_torque(b.viscous, b.coulomb, qd)).collect();
         let rigid = numeric(Terms { qd: Some(&qd), qdd: Some(&qdd), gravity: Some(gravity) });
+        // The kinematics the tool functions trace, on f64.
+        let mut frames = vec![Transform::identity(); n];
+        kinematics::body_frames(&bodies, &base, &q, &mut frames);
+        let tool_frame = kinematics::tool_frame(&frames, &base, &tool);
+        let pose: Vec<f64> = tool_frame.rotation.transpose().iter().chain(tool_frame.translation.iter()).copied().collect();
+        let mut columns = vec![Vector6::zeros(); n];
+        kinematics::jacobian(&bodies, &frames, &tool_frame.translation, &mut columns);
+        let jacobian: Vec<f64> = (0..6).flat_map(|r| columns.iter().map(move |c| c[r])).collect();
+        let bias = kinematics::bias_acceleration(&bodies, &frames, &tool_frame.translation, &qd);
         let cases = [
             (Function::InverseDynamics, rigid.iter().zip(&friction).map(|(r, f)| r + f).collect()),
             (Function::Coriolis, numeric(Terms { qd: Some(&qd), qdd: None, gravity: None })),
@@ -126,9 +140,12 @@ proptest! {
                 m
             }),
             (Function::Friction, friction.clone()),
+            (Function::ToolPose, pose),
+            (Function::ToolJacobian, jacobian),
+            (Function::ToolBiasAcceleration, bias.iter().copied().collect()),
         ];
         for (function, expected) in cases {
-            let traced = trace_function(&bodies, gravity, function);
+            let traced = trace_function(&chain, function);
             let got = traced.graph.evaluate(&traced.outputs, input);
             prop_assert_eq!(got.len(), expected.len());
             for (g, e) in got.iter().zip(&expected) {

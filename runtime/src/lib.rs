@@ -23,8 +23,15 @@ pub use robodyn_macros::robot_dynamics;
 /// change with the code generator.
 #[doc(hidden)]
 pub mod __private {
-    pub use nalgebra::{ArrayStorage, SMatrix, SVector};
+    pub use nalgebra::{ArrayStorage, Isometry3, SMatrix, SVector};
     pub use robodyn_core::Dynamics;
+
+    /// The tool pose from its rotation matrix and translation (the rotation
+    /// becomes a unit quaternion, as [`robodyn_core::Transform::to_isometry`]).
+    #[inline]
+    pub fn isometry(rotation: SMatrix<f64, 3, 3>, translation: SVector<f64, 3>) -> Isometry3<f64> {
+        robodyn_core::Transform { rotation, translation }.to_isometry()
+    }
 
     /// A vector from its entries.
     #[inline(always)]

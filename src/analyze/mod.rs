@@ -449,8 +449,8 @@ fn execute(
                 ($($name:literal => $ty:ident, $n:literal;)*) => {
                     match generated {
                         $(Some($name) if robot.dof() == $n => {
-                            let kin = kinematics::<$n>(robot)?;
-                            return joint_with::<$n, _, _>(&bundled::$ty, &kin, path, spec, ctx)
+                            let robot = &bundled::$ty;
+                            return joint_with::<$n, _, _>(robot, robot, path, spec, ctx)
                         })*
                         _ => {}
                     }
