@@ -1,9 +1,15 @@
 //! Every robot in `robots/` (the bundled list, `robots/bundled.rs`),
 //! compiled through `#[robot_dynamics]`, against the generic solver: all five
-//! functions on 1,000 random states each.
+//! dynamics functions and the three tool-kinematics functions on 1,000
+//! random states each, and the kinematics against finite differences.
 
-use robodyn::{Dynamics, NewtonEuler};
-use robodyn_testkit::{assert_close, robot, with_bundled_robots, Rng, BUNDLED_ROBOTS};
+use robodyn::kinematics::Kinematics;
+use robodyn::nalgebra::Isometry3;
+use robodyn::{Dynamics, NewtonEuler, ToolKinematics};
+use robodyn_testkit::{
+    assert_close, check_tool_kinematics_by_differences, robot, with_bundled_robots, Rng,
+    BUNDLED_ROBOTS,
+};
 
 macro_rules! generated_matches_generic {
     ($($name:ident => $type:ident, $n:literal, $file:literal;)*) => {$(
@@ -49,6 +55,42 @@ macro_rules! generated_matches_generic {
                 // sign(0) = 0 in the generated friction too.
                 let zero = robodyn::nalgebra::SVector::<f64, $n>::zeros();
                 assert_eq!(generated.friction(&zero), zero);
+            }
+
+            #[test]
+            fn generated_kinematics_match_generic() {
+                let name = stringify!($name);
+                let generic = Kinematics::<$n>::from_robot(&robot(name)).expect("joint count");
+                let generated = $type;
+                let mut rng = Rng::new(0x4b1e_0000 + $n);
+                for _ in 0..1000 {
+                    let q = rng.vector::<$n>(std::f64::consts::PI);
+                    let qd = rng.vector::<$n>(3.0);
+                    let (pose, expected) = (generated.tool_pose(&q), generic.tool_pose(&q));
+                    let rotation = |p: &Isometry3<f64>| p.rotation.to_rotation_matrix().into_inner();
+                    assert_close(&rotation(&pose), &rotation(&expected), 1e-12, "tool rotation");
+                    assert_close(
+                        &pose.translation.vector,
+                        &expected.translation.vector,
+                        1e-12,
+                        "tool position",
+                    );
+                    assert_close(
+                        &generated.tool_jacobian(&q),
+                        &generic.tool_jacobian(&q),
+                        1e-12,
+                        "tool_jacobian",
+                    );
+                    assert_close(
+                        &generated.tool_bias_acceleration(&q, &qd),
+                        &generic.tool_bias_acceleration(&q, &qd),
+                        1e-12,
+                        "tool_bias_acceleration",
+                    );
+                }
+                // The finite-difference checks the runtime's kinematics tests
+                // run on the generic kinematics, on the generated code.
+                check_tool_kinematics_by_differences(&generated, &mut rng, 25, name);
             }
         }
     )*};

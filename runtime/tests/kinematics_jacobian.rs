@@ -6,8 +6,8 @@ mod support;
 use core::f64::consts::PI;
 use robodyn::kinematics::{IkError, Kinematics, SphericalWristIk};
 use robodyn::model::{Convention, Pose};
-use robodyn::nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
-use robodyn_testkit::Rng;
+use robodyn::nalgebra::{SVector, Vector6};
+use robodyn_testkit::{check_tool_kinematics_by_differences, numeric_jacobian, Rng};
 use support::kinematics::*;
 use support::*;
 
@@ -41,35 +41,6 @@ fn robots() -> Vec<Kinematics<6>> {
     out
 }
 
-fn vee(m: &Matrix3<f64>) -> Vector3<f64> {
-    Vector3::new(m[(2, 1)] - m[(1, 2)], m[(0, 2)] - m[(2, 0)], m[(1, 0)] - m[(0, 1)]) * 0.5
-}
-
-/// Column i by central differences: position derivative, and the angular
-/// velocity from `dR/dq R^T`.
-fn numeric_jacobian<const N: usize>(
-    kin: &Kinematics<N>,
-    q: &SVector<f64, N>,
-) -> SMatrix<f64, 6, N> {
-    let h = 1e-6;
-    let r = rotation(&kin.forward(q));
-    let mut j = SMatrix::<f64, 6, N>::zeros();
-    for i in 0..N {
-        let mut plus = *q;
-        let mut minus = *q;
-        plus[i] += h;
-        minus[i] -= h;
-        let (tp, tm) = (kin.forward(&plus), kin.forward(&minus));
-        let dp = (position(&tp) - position(&tm)) / (2.0 * h);
-        let w = vee(&((rotation(&tp) - rotation(&tm)) / (2.0 * h) * r.transpose()));
-        for k in 0..3 {
-            j[(k, i)] = dp[k];
-            j[(k + 3, i)] = w[k];
-        }
-    }
-    j
-}
-
 #[test]
 fn jacobian_matches_finite_differences_of_forward_kinematics() {
     let mut rng = Rng::new(21);
@@ -81,6 +52,14 @@ fn jacobian_matches_finite_differences_of_forward_kinematics() {
             let error = (analytic - numeric).amax();
             assert!(error < 1e-8, "robot {n}, q = {q}: error {error}\n{analytic}{numeric}");
         }
+    }
+}
+
+#[test]
+fn tool_kinematics_trait_matches_finite_differences() {
+    let mut rng = Rng::new(23);
+    for (n, kin) in robots().iter().enumerate() {
+        check_tool_kinematics_by_differences(kin, &mut rng, 25, &format!("robot {n}"));
     }
 }
 

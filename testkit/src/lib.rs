@@ -47,7 +47,7 @@ mod random;
 mod rng;
 
 pub use close::{assert_close, close, Entries};
-pub use kinematics::elbow_down_start;
+pub use kinematics::{check_tool_kinematics_by_differences, elbow_down_start, numeric_jacobian};
 pub use paths::{robot, robot_path, shared_dir, workspace_dir};
 pub use random::{principal_moments, rotated_inertia};
 pub use rng::Rng;
