@@ -35,10 +35,13 @@ pub mod frames;
 pub mod gravity;
 pub mod inertia;
 pub mod kinematics;
+pub mod lanes;
 pub mod model;
+pub mod real;
 pub mod rnea;
 pub mod scalar;
 pub mod trig;
+pub mod trig_f32;
 
 #[cfg(feature = "yaml")]
 pub mod loader;
@@ -56,6 +59,7 @@ pub use model::Robot;
 pub use model::{
     Convention, Friction, Inertia, Joint, JointLimits, JointType, Link, Motor, Payload, Pose,
 };
+pub use real::Real;
 pub use scalar::Scalar;
 
 /// Re-exported so that users and generated code name one nalgebra.

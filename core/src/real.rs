@@ -1,0 +1,80 @@
+//! [`Real`]: the numbers the generic solver and generated code compute
+//! with (`f64`, `f32`, and SIMD lanes of several states,
+//! [`crate::lanes`]), as opposed to the symbolic scalar that codegen traces
+//! the same algorithms on.
+
+use crate::Scalar;
+
+/// A number type robot dynamics run on: [`Scalar`]'s ring operations, model
+/// constants ([`Scalar::constant`], rounded for `f32`) and `sin_cos`, and
+/// the batched `sin_cos` that generated code calls once per function.
+///
+/// `f64` (the default everywhere), `f32` (single-precision FPUs) and the
+/// lanes [`crate::lanes::F64x4`], [`crate::lanes::F32x8`], which hold 4 or
+/// 8 states and compute each lane exactly as the scalar type would.
+pub trait Real: Scalar + Default + Send + Sync {
+    /// The scalar type of one lane (`f64` for `f64` and `F64x4`).
+    type Lane: Real;
+
+    /// States in one value: 1 for `f64` and `f32`, 4 for `F64x4`, 8 for
+    /// `F32x8`.
+    const LANES: usize;
+
+    /// `(sin, cos)` of `N` values at once (each lane as
+    /// [`Scalar::sin_cos`] would give it, bit for bit).
+    #[inline(always)]
+    fn sin_cos_n<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
+        let mut sin = [Self::default(); N];
+        let mut cos = [Self::default(); N];
+        for ((x, s), c) in x.into_iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
+            (*s, *c) = x.sin_cos();
+        }
+        (sin, cos)
+    }
+}
+
+impl Real for f64 {
+    type Lane = f64;
+    const LANES: usize = 1;
+
+    /// [`crate::trig::sin_cos_n`]: two angles per SSE2 register.
+    #[inline(always)]
+    fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+        crate::trig::sin_cos_n(x)
+    }
+}
+
+impl Scalar for f32 {
+    /// `value` rounded to the nearest `f32`.
+    #[inline(always)]
+    fn constant(value: f64) -> Self {
+        value as f32
+    }
+
+    /// [`crate::trig_f32::sin_cos`], in `f32` arithmetic only.
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        crate::trig_f32::sin_cos(self)
+    }
+
+    #[inline(always)]
+    fn sign(self) -> Self {
+        f32::from(u8::from(self > 0.0)) - f32::from(u8::from(self < 0.0))
+    }
+
+    #[inline(always)]
+    fn sin_cos_pair(a: Self, b: Self) -> [(Self, Self); 2] {
+        let ([sin_a, sin_b], [cos_a, cos_b]) = crate::trig_f32::sin_cos_n([a, b]);
+        [(sin_a, cos_a), (sin_b, cos_b)]
+    }
+}
+
+impl Real for f32 {
+    type Lane = f32;
+    const LANES: usize = 1;
+
+    #[inline(always)]
+    fn sin_cos_n<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {
+        crate::trig_f32::sin_cos_n(x)
+    }
+}

@@ -1,0 +1,106 @@
+//! `sin_cos` in single precision, for `f32` firmware and the `F32x8` lanes:
+//! `f32` arithmetic only (a Cortex-M4F has an `f32` FPU and emulates `f64`),
+//! branch-free on the argument's quadrant, the same shape as the `f64`
+//! kernel of [`crate::trig`].
+//!
+//! - Reduction, `x = k pi/2 + r` with `k = round(x 2/pi)`: Cody–Waite in
+//!   three parts of pi/2 (Cephes `sinf`'s, doubled: the first has 8
+//!   significant bits, so `k * PIO2_1` is exact for `|k| < 2^16`), for
+//!   `|x| <= 8192`, Cephes' bound for this reduction.
+//! - Kernels: Cephes' minimax polynomials for `sin` and `cos` on
+//!   `[-pi/4, pi/4]` (degree 7 and 8).
+//! - Quadrant: `k mod 4` swaps and negates the two results with integer
+//!   masks on their bits, as in the `f64` kernel.
+//! - Beyond 8192, infinities and NaN: `libm::sincosf` (which computes in
+//!   `f64`, slow on an `f32`-only FPU but never reached by joint angles).
+//!
+//! The tests measure the error against the correctly rounded value over
+//! millions of arguments (README, Embedding, states the bound).
+
+/// `|x|` at or below this takes the three-part reduction.
+const FAST_BOUND: f32 = 8192.0;
+
+/// `1.5 * 2^23`: adding it rounds a `|v| < 2^22` to an integer, kept in the
+/// low bits of the sum.
+const ROUND: f32 = 12_582_912.0;
+
+const FRAC_2_PI: f32 = core::f32::consts::FRAC_2_PI;
+
+// pi/2 = PIO2_1 + PIO2_2 + PIO2_3 (Cephes sinf's DP1..DP3, doubled).
+const PIO2_1: f32 = 1.570_312_5;
+const PIO2_2: f32 = 4.837_513e-4;
+const PIO2_3: f32 = 7.549_79e-8;
+
+// Cephes sinf: sin(x) ~ x + x^3 (S1 + x^2 (S2 + x^2 S3)) on [-pi/4, pi/4].
+const S1: f32 = -1.666_665_5e-1;
+const S2: f32 = 8.332_161e-3;
+const S3: f32 = -1.951_529_6e-4;
+
+// Cephes cosf: cos(x) ~ 1 - x^2/2 + x^4 (C1 + x^2 (C2 + x^2 C3)).
+const C1: f32 = 4.166_664_6e-2;
+const C2: f32 = -1.388_731_6e-3;
+const C3: f32 = 2.443_315_7e-5;
+
+/// `(sin x, cos x)` in single precision.
+#[inline(always)]
+pub fn sin_cos(x: f32) -> (f32, f32) {
+    let ([s], [c]) = sin_cos_n([x]);
+    (s, c)
+}
+
+/// `sin_cos` of `N` angles at once, lane by lane, bit-identical to `N` calls
+/// of [`sin_cos`]: the short path of every lane without a branch (so that
+/// the compiler keeps the lanes in SIMD registers), then, only if some lane
+/// is out of its range, `libm::sincosf` for that lane.
+#[inline(always)]
+pub fn sin_cos_n<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {
+    let mut sin = [0.0; N];
+    let mut cos = [0.0; N];
+    let mut slow = 0u32;
+    for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
+        let shifted = x * FRAC_2_PI + ROUND;
+        let k = shifted - ROUND;
+        let quadrant = shifted.to_bits();
+        let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        let far = !(x.abs() <= FAST_BOUND);
+        slow |= u32::from(far);
+        (*s, *c) = finish(r, quadrant);
+    }
+    if slow != 0 {
+        for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
+            #[allow(clippy::neg_cmp_op_on_partial_ord)]
+            if !(x.abs() <= FAST_BOUND) {
+                (*s, *c) = far_sin_cos(x);
+            }
+        }
+    }
+    (sin, cos)
+}
+
+/// Out of the short reduction's range, infinities and NaN.
+#[cold]
+#[inline(never)]
+fn far_sin_cos(x: f32) -> (f32, f32) {
+    libm::sincosf(x)
+}
+
+/// `(sin x, cos x)` from `x = k pi/2 + r`, `quadrant = k mod 4` in the low
+/// bits.
+#[inline(always)]
+fn finish(r: f32, quadrant: u32) -> (f32, f32) {
+    let z = r * r;
+    let s = r + r * z * (S1 + z * (S2 + z * S3));
+    // sin r has the sign of r on [-pi/4, pi/4]; the sum above loses it only
+    // for r = -0 (-0 + 0 = +0), where this puts it back.
+    let s = f32::from_bits(s.to_bits() | (r.to_bits() & 0x8000_0000));
+    let c = (1.0 - 0.5 * z) + z * z * (C1 + z * (C2 + z * C3));
+    // Quadrant k mod 4: (s, c), (c, -s), (-s, -c), (-c, s).
+    let swap = 0u32.wrapping_sub(quadrant & 1);
+    let (s_bits, c_bits) = (s.to_bits(), c.to_bits());
+    let first = (s_bits & !swap) | (c_bits & swap);
+    let second = (c_bits & !swap) | (s_bits & swap);
+    let sin_sign = (quadrant & 2) << 30;
+    let cos_sign = (quadrant.wrapping_add(1) & 2) << 30;
+    (f32::from_bits(first ^ sin_sign), f32::from_bits(second ^ cos_sign))
+}

@@ -1,0 +1,103 @@
+//! The lanes compute each lane as the scalar type does, bit for bit:
+//! arithmetic, negation, sign, and `sin_cos` on the fast and the slow path
+//! (a lane that needs the slow path beside lanes that do not).
+
+use robodyn_core::lanes::{F32x8, F64x4};
+use robodyn_core::{Real, Scalar};
+use robodyn_testkit::Rng;
+
+/// Arguments that take the slow path of the `f64` kernel: far from 0, next
+/// to a multiple of pi/2, infinities and NaN.
+const SLOW_F64: [f64; 6] =
+    [1e7, 3.0 * core::f64::consts::FRAC_PI_2, 1e300, f64::INFINITY, -f64::INFINITY, f64::NAN];
+const SLOW_F32: [f32; 5] = [1e5, -9000.0, f32::INFINITY, f32::NEG_INFINITY, f32::NAN];
+
+fn same_f64(a: f64, b: f64) -> bool {
+    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+}
+
+fn same_f32(a: f32, b: f32) -> bool {
+    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+}
+
+#[test]
+fn f64x4_lanes_are_the_scalar_results() {
+    let mut rng = Rng::new(77);
+    for round in 0..20_000 {
+        let mut x: [f64; 4] = core::array::from_fn(|_| rng.uniform(-7.0, 7.0));
+        let y: [f64; 4] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+        if round % 5 == 0 {
+            x[round % 4] = SLOW_F64[round % SLOW_F64.len()];
+        }
+        if round % 7 == 0 {
+            x[(round + 1) % 4] = if round % 2 == 0 { 0.0 } else { -0.0 };
+        }
+        let (a, b) = (F64x4::from_array(x), F64x4::from_array(y));
+        let (s, c) = a.sin_cos();
+        let results = [(a + b), (a - b), (a * b), -a, a.sign(), s, c];
+        for lane in 0..4 {
+            let (sx, cx) = Scalar::sin_cos(x[lane]);
+            let expected = [
+                x[lane] + y[lane],
+                x[lane] - y[lane],
+                x[lane] * y[lane],
+                -x[lane],
+                x[lane].sign(),
+                sx,
+                cx,
+            ];
+            for (k, (got, want)) in results.iter().zip(expected).enumerate() {
+                let got = got.to_array()[lane];
+                assert!(same_f64(got, want), "op {k}, lane {lane}, x = {:?}: {got:e} vs {want:e}", x);
+            }
+        }
+        // And the batched call generated code makes.
+        let (sn, cn) = F64x4::sin_cos_n([a, b]);
+        assert_eq!((sn[0].to_array().map(f64::to_bits), cn[1].to_array().map(f64::to_bits)), (
+            s.to_array().map(f64::to_bits),
+            b.sin_cos().1.to_array().map(f64::to_bits)
+        ));
+    }
+}
+
+#[test]
+fn f32x8_lanes_are_the_scalar_results() {
+    let mut rng = Rng::new(78);
+    for round in 0..20_000 {
+        let mut x: [f32; 8] = core::array::from_fn(|_| rng.uniform(-7.0, 7.0) as f32);
+        let y: [f32; 8] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0) as f32);
+        if round % 5 == 0 {
+            x[round % 8] = SLOW_F32[round % SLOW_F32.len()];
+        }
+        if round % 7 == 0 {
+            x[(round + 3) % 8] = -0.0;
+        }
+        let (a, b) = (F32x8::from_array(x), F32x8::from_array(y));
+        let (s, c) = a.sin_cos();
+        let results = [(a + b), (a - b), (a * b), -a, a.sign(), s, c];
+        for lane in 0..8 {
+            let (sx, cx) = Scalar::sin_cos(x[lane]);
+            let expected = [
+                x[lane] + y[lane],
+                x[lane] - y[lane],
+                x[lane] * y[lane],
+                -x[lane],
+                x[lane].sign(),
+                sx,
+                cx,
+            ];
+            for (k, (got, want)) in results.iter().zip(expected).enumerate() {
+                let got = got.to_array()[lane];
+                assert!(same_f32(got, want), "op {k}, lane {lane}, x = {:?}: {got:e} vs {want:e}", x);
+            }
+        }
+    }
+}
+
+#[test]
+fn constants_are_rounded_once_for_f32() {
+    assert_eq!(<f32 as Scalar>::constant(0.1), 0.1f32);
+    assert_eq!(F32x8::constant(0.1).to_array(), [0.1f32; 8]);
+    assert_eq!(F64x4::constant(0.1).to_array(), [0.1f64; 4]);
+    assert_eq!((F64x4::LANES, F32x8::LANES, <f64 as Real>::LANES, <f32 as Real>::LANES), (4, 8, 1, 1));
+}
