@@ -257,3 +257,25 @@ fn a_missing_scenario_file_is_one_error_line() {
     let e = fails(&run(&["analyze", "no/such/scenario.yaml"]));
     assert!(e.starts_with("error: no/such/scenario.yaml: cannot read file"), "{e}");
 }
+
+#[test]
+fn a_scenario_file_that_is_not_utf8_is_reported_at_the_bad_byte() {
+    let dir = temp_dir("not_utf8");
+    let path = dir.join("scenario.yaml");
+    // line 2, column 9: after the 8 characters `loads: é` (`é` is two bytes)
+    std::fs::write(&path, b"robot: a.yaml\nloads: \xc3\xa9\xff\n").unwrap();
+    let e = fails(&run(&["analyze", path.to_str().unwrap()]));
+    assert_eq!(e, format!("error: {}:2:9: the file is not valid UTF-8", path.display()));
+}
+
+#[test]
+fn a_scenario_file_too_large_names_the_limit() {
+    let dir = temp_dir("too_large");
+    let limit = robodyn::loader::MAX_FILE_BYTES;
+    let path = write(&dir, "scenario.yaml", &"#".repeat(limit + 1));
+    let e = fails(&run(&["analyze", path.to_str().unwrap()]));
+    assert_eq!(
+        e,
+        format!("error: {}: the file is too large: more than {limit} bytes", path.display())
+    );
+}

@@ -6,10 +6,10 @@
 //! rules and messages (through [`robodyn::loader::yaml`]).
 
 use robodyn::analysis::Load;
-use robodyn::loader::yaml::{self, found, num, Dim, Fields, Kind, Node, Reader};
+use robodyn::loader::yaml::{self, found, joint_dim, num, quote, Dim, Fields, Kind, Node, Reader};
 use robodyn::nalgebra::Vector3;
 use robodyn::trajectory::{ProfileSpec, TrajectoryError};
-use robodyn::{JointType, LoadError, Pose, Robot};
+use robodyn::{LoadError, Pose, Robot};
 use std::path::{Path, PathBuf};
 
 /// Default sample count (the paper's scenario).
@@ -153,15 +153,7 @@ pub enum RobotResolver<'a> {
 /// Reads a scenario file.
 pub fn load_file(path: &Path) -> Result<Scenario, LoadError> {
     let name = path.display().to_string();
-    let text = std::fs::read(path).map_err(|e| LoadError::io(&name, &e))?;
-    if text.len() > robodyn::loader::MAX_FILE_BYTES {
-        return Err(LoadError::nowhere(
-            &name,
-            format!("the file is too large: {} bytes", text.len()),
-        ));
-    }
-    let text = String::from_utf8(text)
-        .map_err(|_| LoadError::nowhere(&name, "the file is not valid UTF-8".to_owned()))?;
+    let text = robodyn::loader::read_text_file(path, &name)?;
     let dir = path.parent().unwrap_or_else(|| Path::new(""));
     load_str(&text, &name, RobotResolver::RelativeTo(dir))
 }
@@ -174,13 +166,7 @@ pub fn load_str(
 ) -> Result<Scenario, LoadError> {
     let root = yaml::parse(text, file)?;
     let r = Reader::new(file);
-    if root.kind == Kind::Null {
-        return Err(r.err(
-            &root,
-            "the file is empty: expected a mapping with `robot`, `path` and `profile`".to_owned(),
-        ));
-    }
-    let f = r.fields(&root, "", TOP_KEYS)?;
+    let f = r.document(&root, TOP_KEYS, "`robot`, `path` and `profile`")?;
 
     // The robot first: joint paths need its joint count and types.
     let robot_node = r.required(&f, "robot")?;
@@ -232,7 +218,7 @@ fn load_robot(
         }
         RobotResolver::Bundled { .. } => Err(r.err(
             node,
-            format!("robot: the bundled scenario has no robot file {}", quoted(written)),
+            format!("robot: the bundled scenario has no robot file {}", quote(written)),
         )),
         RobotResolver::RelativeTo(dir) => {
             let path = dir.join(written);
@@ -266,10 +252,6 @@ fn load_robot(
     }
 }
 
-fn quoted(s: &str) -> String {
-    format!("{s:?}")
-}
-
 fn read_path(r: &Reader<'_>, node: &Node, robot: &Robot) -> Result<PathSpec, LoadError> {
     let f = r.fields(node, "path", PATH_KEYS)?;
     match (f.get("line"), f.get("joint")) {
@@ -288,16 +270,9 @@ fn read_path(r: &Reader<'_>, node: &Node, robot: &Robot) -> Result<PathSpec, Loa
             let to = read_pose(r, &g, "to")?;
             let elbow = match g.get("elbow") {
                 None => Elbow::Down,
-                Some(n) => match n.text() {
-                    Some("down") => Elbow::Down,
-                    Some("up") => Elbow::Up,
-                    _ => {
-                        return Err(r.err(
-                            n,
-                            format!("path.line.elbow must be `down` or `up`, found {}", found(n)),
-                        ))
-                    }
-                },
+                Some(n) => {
+                    r.keyword(n, "path.line.elbow", &[("down", Elbow::Down), ("up", Elbow::Up)])?
+                }
             };
             Ok(PathSpec::Line { from, to, elbow })
         }
@@ -351,11 +326,7 @@ fn read_joint_values(
         .zip(&robot.joints)
         .enumerate()
         .map(|(i, (item, joint))| {
-            let dim = match joint.joint_type {
-                JointType::Revolute => Dim::Angle,
-                JointType::Prismatic => Dim::Length,
-            };
-            r.number(item, &format!("{path}[{i}]"), dim)
+            r.number(item, &format!("{path}[{i}]"), joint_dim(joint.joint_type))
         })
         .collect()
 }
@@ -460,20 +431,7 @@ fn read_samples(r: &Reader<'_>, n: &Node) -> Result<usize, LoadError> {
 }
 
 fn read_loads(r: &Reader<'_>, n: &Node) -> Result<Vec<NamedLoad>, LoadError> {
-    let items = match &n.kind {
-        Kind::Seq(items) if !items.is_empty() => items,
-        Kind::Seq(_) => {
-            return Err(
-                r.err(n, "loads must list at least one load, found an empty list".to_owned())
-            )
-        }
-        _ => {
-            return Err(r.err(
-                n,
-                format!("loads must be a list of loads (`- name: ...`), found {}", found(n)),
-            ))
-        }
-    };
+    let items = r.non_empty_list(n, "loads", "load", "- name: ...")?;
     let mut loads: Vec<NamedLoad> = Vec::with_capacity(items.len());
     for (i, item) in items.iter().enumerate() {
         let path = format!("loads[{i}]");
@@ -492,7 +450,7 @@ fn read_loads(r: &Reader<'_>, n: &Node) -> Result<Vec<NamedLoad>, LoadError> {
                 if let Some(j) = loads.iter().position(|l| l.name == name) {
                     return Err(r.err(
                         nn,
-                        format!("{path}.name {} is already the name of loads[{j}]", quoted(&name)),
+                        format!("{path}.name {} is already the name of loads[{j}]", quote(&name)),
                     ));
                 }
                 name

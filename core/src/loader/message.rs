@@ -64,8 +64,17 @@ pub(crate) fn num6(v: f64) -> String {
     num(rounded)
 }
 
-/// User text quoted for a message: escaped, and cut after [`QUOTE_MAX`] characters.
-pub(crate) fn quote(s: &str) -> String {
+/// User text quoted for a message, as every loader message quotes it:
+/// `"..."` around the text with control characters, quotes and backslashes
+/// escaped as Rust escapes them, cut after 40 characters (then `…`), so that
+/// hostile text neither floods nor garbles the message.
+///
+/// ```
+/// use robodyn_core::loader::yaml::quote;
+/// assert_eq!(quote("a\tb"), r#""a\tb""#);
+/// assert_eq!(quote(&"x".repeat(50)), format!("\"{}…\"", "x".repeat(40)));
+/// ```
+pub fn quote(s: &str) -> String {
     format!("\"{}\"", escape(s))
 }
 

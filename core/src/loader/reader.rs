@@ -166,6 +166,19 @@ impl<'a> Reader<'a> {
         Ok(Fields { node: n, path: path.to_owned(), entries })
     }
 
+    /// The document's root as a checked mapping of the keys `allowed`
+    /// ([`Reader::fields`] at the top level). An empty document is rejected
+    /// at its start as `the file is empty: expected a mapping with NEEDS`,
+    /// `needs` naming the keys a file must have (`` `name` and `joints` ``).
+    pub fn document<'n>(&self, root: &'n Node, allowed: &[&str], needs: &str) -> R<Fields<'n>> {
+        if root.kind == Kind::Null {
+            return Err(
+                self.err(root, format!("the file is empty: expected a mapping with {needs}"))
+            );
+        }
+        self.fields(root, "", allowed)
+    }
+
     /// The value of the required key `key`, or an error at the mapping.
     pub fn required<'n>(&self, f: &Fields<'n>, key: &str) -> R<&'n Node> {
         f.get(key).ok_or_else(|| self.err(f.node, missing_key(key, &f.path)))

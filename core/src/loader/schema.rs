@@ -82,14 +82,7 @@ impl Reader<'_> {
     }
 
     fn robot(&self, root: &Node) -> R<Robot> {
-        if root.kind == Kind::Null {
-            return Err(self.err(
-                root,
-                "the file is empty: expected a mapping with at least `name` and `joints`"
-                    .to_owned(),
-            ));
-        }
-        let f = self.fields(root, "", TOP_KEYS)?;
+        let f = self.document(root, TOP_KEYS, "at least `name` and `joints`")?;
 
         let name = self.name(self.required(&f, "name")?, "name")?;
 

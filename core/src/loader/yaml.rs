@@ -30,15 +30,17 @@
 //!   text ([`Kind::Plain`]);
 //! - [`eval`]: a number expression (`pi/2`, `"130 mm"`, `(1 + 2) cm`) of a
 //!   [`Dim`], in SI units;
-//! - [`Reader`]: checked mappings ([`Reader::fields`], [`Fields`]: unknown
+//! - [`Reader`]: the document's root ([`Reader::document`]: an empty file
+//!   rejected), checked mappings ([`Reader::fields`], [`Fields`]: unknown
 //!   and duplicate keys rejected, with "did you mean"), required keys,
 //!   keywords, non-empty lists, numbers, 3-vectors, poses, links (mass,
 //!   com, inertia);
 //! - [`joint_dim`]: whether a joint value is an angle or a length;
-//! - [`found`], [`num`]: how messages describe a node and print a number.
+//! - [`found`], [`num`], [`quote`]: how messages describe a node, print a
+//!   number and quote user text.
 
 pub use super::expr::{eval, Dim, ExprError, MAX_DEPTH as MAX_EXPR_DEPTH, MAX_LEN as MAX_EXPR_LEN};
-pub use super::message::num;
+pub use super::message::{num, quote};
 pub use super::node::{Kind, Node};
 pub use super::reader::{found, Fields, Reader};
 pub use super::schema::joint_dim;
