@@ -85,9 +85,13 @@ pub struct Inertia {
 }
 
 impl Inertia {
-    /// The full symmetric matrix, row-major.
-    pub fn matrix(&self) -> [[f64; 3]; 3] {
-        [[self.xx, self.xy, self.xz], [self.xy, self.yy, self.yz], [self.xz, self.yz, self.zz]]
+    /// The full symmetric matrix.
+    pub fn matrix(&self) -> nalgebra::Matrix3<f64> {
+        nalgebra::Matrix3::new(
+            self.xx, self.xy, self.xz, //
+            self.xy, self.yy, self.yz, //
+            self.xz, self.yz, self.zz,
+        )
     }
 }
 

@@ -107,7 +107,7 @@ fn standard_and_modified_conventions_agree() {
             let e = |r: usize, col: usize| -> f64 {
                 (0..3)
                     .flat_map(|k| (0..3).map(move |l| (k, l)))
-                    .map(|(k, l)| rot[r][k] * im[k][l] * rot[col][l])
+                    .map(|(k, l)| rot[r][k] * im[(k, l)] * rot[col][l])
                     .sum()
             };
             modified[i].link.com = moved;

@@ -1,5 +1,7 @@
 //! Physical validity of an inertia matrix about the centre of mass.
 
+use nalgebra::SymmetricEigen;
+
 use crate::model::Inertia;
 
 /// Relative tolerance of the checks, so that exactly degenerate bodies (a
@@ -20,19 +22,24 @@ pub(crate) enum InertiaProblem {
     /// The principal moments (ascending) break `TRIANGLE[which]`; only
     /// possible with off-diagonal terms.
     PrincipalTriangle { moments: [f64; 3], which: usize },
+    /// The principal moments could not be computed (an entry not finite,
+    /// or no convergence): rejected rather than let through unchecked.
+    NoPrincipalMoments,
 }
 
 /// Checks, in order: positive semi-definite, the triangle inequalities of
 /// the diagonal entries (as written in the file), then those of the
 /// principal moments (which the diagonal ones imply only for a diagonal
-/// matrix). Entries must be finite.
+/// matrix). An inertia whose principal moments cannot be computed (an
+/// entry not finite, or no convergence) is rejected as
+/// [`InertiaProblem::NoPrincipalMoments`].
 pub(crate) fn check(i: &Inertia) -> Result<(), InertiaProblem> {
     let scale = [i.xx, i.yy, i.zz, i.xy, i.xz, i.yz].iter().fold(0.0f64, |m, v| m.max(v.abs()));
     if scale == 0.0 {
         return Ok(());
     }
     let tol = TOLERANCE * scale;
-    let moments = eigenvalues(&i.matrix());
+    let moments = principal_moments(i).ok_or(InertiaProblem::NoPrincipalMoments)?;
     if moments[0] < -tol {
         return Err(InertiaProblem::NotPsd { moments });
     }
@@ -50,47 +57,76 @@ pub(crate) fn check(i: &Inertia) -> Result<(), InertiaProblem> {
     Ok(())
 }
 
-/// Eigenvalues of a symmetric 3×3 matrix, ascending, by cyclic Jacobi
-/// rotations (accurate to a few ulps of the largest entry; always
-/// terminates).
-pub(crate) fn eigenvalues(m: &[[f64; 3]; 3]) -> [f64; 3] {
-    let mut a = *m;
-    for _sweep in 0..50 {
-        let off = a[0][1].abs() + a[0][2].abs() + a[1][2].abs();
-        if off == 0.0 {
-            break;
-        }
-        for (p, q) in [(0usize, 1usize), (0, 2), (1, 2)] {
-            let apq = a[p][q];
-            if apq == 0.0 {
-                continue;
-            }
-            // Rotation that zeroes a[p][q] (Golub & Van Loan, sym.schur2).
-            let tau = (a[q][q] - a[p][p]) / (2.0 * apq);
-            let t = if tau >= 0.0 {
-                1.0 / (tau + libm::sqrt(1.0 + tau * tau))
-            } else {
-                -1.0 / (-tau + libm::sqrt(1.0 + tau * tau))
-            };
-            let c = 1.0 / libm::sqrt(1.0 + t * t);
-            let s = t * c;
-            if !(c.is_finite() && s.is_finite()) {
-                break;
-            }
-            // A <- J^T A J with J the rotation in the (p, q) plane.
-            for row in a.iter_mut() {
-                let (akp, akq) = (row[p], row[q]);
-                row[p] = c * akp - s * akq;
-                row[q] = s * akp + c * akq;
-            }
-            let (rp, rq) = (a[p], a[q]);
-            a[p] = core::array::from_fn(|k| c * rp[k] - s * rq[k]);
-            a[q] = core::array::from_fn(|k| s * rp[k] + c * rq[k]);
-            a[p][q] = 0.0;
-            a[q][p] = 0.0;
+/// Most iterations of nalgebra's symmetric QR algorithm. A 3×3 matrix
+/// takes a handful (the Wilkinson shift converges cubically); the cap only
+/// keeps a pathological case from looping.
+const MAX_ITERATIONS: usize = 100;
+
+/// The principal moments (eigenvalues of the inertia matrix), ascending,
+/// accurate to a few ulps of the largest entry; `None` if an entry is not
+/// finite or nalgebra's iteration does not converge within
+/// [`MAX_ITERATIONS`]. Never panics: nalgebra would only on a NaN it
+/// computes from a non-finite entry, and those are turned away first.
+fn principal_moments(i: &Inertia) -> Option<[f64; 3]> {
+    if ![i.xx, i.yy, i.zz, i.xy, i.xz, i.yz].iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let eigen = SymmetricEigen::try_new(i.matrix(), f64::EPSILON, MAX_ITERATIONS)?;
+    let mut moments: [f64; 3] = eigen.eigenvalues.into();
+    moments.sort_unstable_by(f64::total_cmp);
+    Some(moments)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix3, Vector3};
+    use robodyn_testkit::Rng;
+
+    /// `R diag(moments) R^T` as an inertia.
+    fn rotated(r: &Matrix3<f64>, moments: [f64; 3]) -> Inertia {
+        let m = r * Matrix3::from_diagonal(&Vector3::from(moments)) * r.transpose();
+        Inertia {
+            xx: m[(0, 0)],
+            yy: m[(1, 1)],
+            zz: m[(2, 2)],
+            xy: m[(0, 1)],
+            xz: m[(0, 2)],
+            yz: m[(1, 2)],
         }
     }
-    let mut e = [a[0][0], a[1][1], a[2][2]];
-    e.sort_unstable_by(f64::total_cmp);
-    e
+
+    #[test]
+    fn principal_moments_of_rotated_diagonals() {
+        let mut rng = Rng::new(7);
+        for k in 0..2000 {
+            let r = *rng.rotation().matrix();
+            let mut moments =
+                [rng.uniform(-1.0, 1.0), rng.uniform(0.0, 2.0), rng.uniform(0.0, 3.0)];
+            // repeated and zero moments too (a rod, a point)
+            if k % 3 == 0 {
+                moments[1] = moments[0];
+            }
+            if k % 5 == 0 {
+                moments[2] = 0.0;
+            }
+            let i = rotated(&r, moments);
+            let got = principal_moments(&i).expect("converges");
+            moments.sort_unstable_by(f64::total_cmp);
+            // the rotation itself rounds by a few ulps of the largest entry
+            let scale = i.matrix().amax();
+            for (g, m) in got.iter().zip(moments) {
+                assert!((g - m).abs() <= 64.0 * f64::EPSILON * scale, "{moments:?}: {got:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn non_finite_entries_are_rejected_not_panicked_on() {
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let i = Inertia { xx: 1.0, yy: 1.0, zz: 1.0, xy: bad, ..Inertia::default() };
+            assert_eq!(principal_moments(&i), None);
+            assert_eq!(check(&i), Err(InertiaProblem::NoPrincipalMoments));
+        }
+    }
 }

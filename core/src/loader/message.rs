@@ -178,6 +178,10 @@ pub(crate) fn inertia_message(path: &str, i: &Inertia, p: InertiaProblem) -> Str
                 num6(d[c] - (d[a] + d[b]))
             )
         }
+        InertiaProblem::NoPrincipalMoments => format!(
+            "{path}: its principal moments could not be computed from these entries, so it \
+             cannot be checked as physically possible"
+        ),
         InertiaProblem::PrincipalTriangle { moments, which } => {
             let (a, b, c) = inertia::TRIANGLE[which];
             format!(
