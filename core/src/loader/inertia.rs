@@ -80,37 +80,29 @@ fn principal_moments(i: &Inertia) -> Option<[f64; 3]> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::{Matrix3, Vector3};
-    use robodyn_testkit::Rng;
+    use robodyn_testkit::{rotated_inertia, Rng};
 
-    /// `R diag(moments) R^T` as an inertia.
-    fn rotated(r: &Matrix3<f64>, moments: [f64; 3]) -> Inertia {
-        let m = r * Matrix3::from_diagonal(&Vector3::from(moments)) * r.transpose();
-        Inertia {
-            xx: m[(0, 0)],
-            yy: m[(1, 1)],
-            zz: m[(2, 2)],
-            xy: m[(0, 1)],
-            xz: m[(0, 2)],
-            yz: m[(1, 2)],
-        }
+    /// `R diag(moments) R^T` (the test kit builds the robodyn crate's own
+    /// `Inertia`, a distinct type in this crate's unit tests).
+    fn rotated(moments: [f64; 3], rng: &mut Rng) -> Inertia {
+        let t = rotated_inertia(moments, &rng.rotation());
+        Inertia { xx: t.xx, yy: t.yy, zz: t.zz, xy: t.xy, xz: t.xz, yz: t.yz }
     }
 
     #[test]
     fn principal_moments_of_rotated_diagonals() {
         let mut rng = Rng::new(7);
         for k in 0..2000 {
-            let r = *rng.rotation().matrix();
             let mut moments =
                 [rng.uniform(-1.0, 1.0), rng.uniform(0.0, 2.0), rng.uniform(0.0, 3.0)];
-            // repeated and zero moments too (a rod, a point)
+            // negative (not a body), repeated (an axis of symmetry) and zero (a rod) moments too
             if k % 3 == 0 {
                 moments[1] = moments[0];
             }
             if k % 5 == 0 {
                 moments[2] = 0.0;
             }
-            let i = rotated(&r, moments);
+            let i = rotated(moments, &mut rng);
             let got = principal_moments(&i).expect("converges");
             moments.sort_unstable_by(f64::total_cmp);
             // the rotation itself rounds by a few ulps of the largest entry
