@@ -66,7 +66,11 @@ fn written_operations(code: &str) -> (usize, usize, usize) {
 fn counts_are_the_operations_written() {
     for (file, robot) in robots() {
         let generated = GeneratedRobot::new(&robot, &file);
-        assert_eq!(generated.functions.len(), 5, "{file}");
+        assert_eq!(
+            generated.functions.len(),
+            robodyn_codegen::functions::FUNCTIONS.len(),
+            "{file}"
+        );
         for f in &generated.functions {
             let c = f.counts;
             let (add, mul, trig) = written_operations(&f.code);

@@ -48,15 +48,19 @@ fn f64x4_lanes_are_the_scalar_results() {
             ];
             for (k, (got, want)) in results.iter().zip(expected).enumerate() {
                 let got = got.to_array()[lane];
-                assert!(same_f64(got, want), "op {k}, lane {lane}, x = {:?}: {got:e} vs {want:e}", x);
+                assert!(
+                    same_f64(got, want),
+                    "op {k}, lane {lane}, x = {:?}: {got:e} vs {want:e}",
+                    x
+                );
             }
         }
         // And the batched call generated code makes.
         let (sn, cn) = F64x4::sin_cos_n([a, b]);
-        assert_eq!((sn[0].to_array().map(f64::to_bits), cn[1].to_array().map(f64::to_bits)), (
-            s.to_array().map(f64::to_bits),
-            b.sin_cos().1.to_array().map(f64::to_bits)
-        ));
+        assert_eq!(
+            (sn[0].to_array().map(f64::to_bits), cn[1].to_array().map(f64::to_bits)),
+            (s.to_array().map(f64::to_bits), b.sin_cos().1.to_array().map(f64::to_bits))
+        );
     }
 }
 
@@ -88,7 +92,11 @@ fn f32x8_lanes_are_the_scalar_results() {
             ];
             for (k, (got, want)) in results.iter().zip(expected).enumerate() {
                 let got = got.to_array()[lane];
-                assert!(same_f32(got, want), "op {k}, lane {lane}, x = {:?}: {got:e} vs {want:e}", x);
+                assert!(
+                    same_f32(got, want),
+                    "op {k}, lane {lane}, x = {:?}: {got:e} vs {want:e}",
+                    x
+                );
             }
         }
     }
@@ -99,5 +107,8 @@ fn constants_are_rounded_once_for_f32() {
     assert_eq!(<f32 as Scalar>::constant(0.1), 0.1f32);
     assert_eq!(F32x8::constant(0.1).to_array(), [0.1f32; 8]);
     assert_eq!(F64x4::constant(0.1).to_array(), [0.1f64; 4]);
-    assert_eq!((F64x4::LANES, F32x8::LANES, <f64 as Real>::LANES, <f32 as Real>::LANES), (4, 8, 1, 1));
+    assert_eq!(
+        (F64x4::LANES, F32x8::LANES, <f64 as Real>::LANES, <f32 as Real>::LANES),
+        (4, 8, 1, 1)
+    );
 }
