@@ -109,8 +109,18 @@ fn generate_writes_code_and_counts_operations() {
     assert_eq!(code, 0, "{err}");
     let generated = std::fs::read_to_string(&out_path).expect("written");
     assert!(generated.contains("pub struct Puma560;"));
-    assert!(generated.contains("impl ::robodyn::Dynamics<6> for Puma560"));
-    for function in ["inverse_dynamics", "mass_matrix", "coriolis", "gravity", "friction"] {
+    assert!(generated.contains("impl<S: ::robodyn::Real> ::robodyn::Dynamics<6, S> for Puma560"));
+    assert!(generated.contains("impl ::robodyn::ToolKinematics<6> for Puma560"));
+    for function in [
+        "inverse_dynamics",
+        "mass_matrix",
+        "coriolis",
+        "gravity",
+        "friction",
+        "tool_pose",
+        "tool_jacobian",
+        "tool_bias_acceleration",
+    ] {
         assert!(generated.contains(&format!("fn {function}(")), "{function} missing");
     }
     // Straight-line code: no loops, no indexing, no allocation, no panics.

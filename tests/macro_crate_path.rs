@@ -17,17 +17,17 @@ mod runtime {
     pub use robodyn::*;
 
     /// Not `robodyn::Dynamics`: shadows the one the glob brings in.
-    pub trait Dynamics<const N: usize> {
+    pub trait Dynamics<const N: usize, S: Real = f64> {
         fn inverse_dynamics(
             &self,
-            q: &SVector<f64, N>,
-            qd: &SVector<f64, N>,
-            qdd: &SVector<f64, N>,
-        ) -> SVector<f64, N>;
-        fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N>;
-        fn coriolis(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SVector<f64, N>;
-        fn gravity(&self, q: &SVector<f64, N>) -> SVector<f64, N>;
-        fn friction(&self, qd: &SVector<f64, N>) -> SVector<f64, N>;
+            q: &SVector<S, N>,
+            qd: &SVector<S, N>,
+            qdd: &SVector<S, N>,
+        ) -> SVector<S, N>;
+        fn mass_matrix(&self, q: &SVector<S, N>) -> SMatrix<S, N, N>;
+        fn coriolis(&self, q: &SVector<S, N>, qd: &SVector<S, N>) -> SVector<S, N>;
+        fn gravity(&self, q: &SVector<S, N>) -> SVector<S, N>;
+        fn friction(&self, qd: &SVector<S, N>) -> SVector<S, N>;
     }
 }
 

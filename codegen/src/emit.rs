@@ -48,6 +48,17 @@ pub enum Outputs<'a> {
     Bound(&'a [String]),
 }
 
+/// The number type an emitted function computes in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Number<'a> {
+    /// `f64`: constants are literals
+    F64,
+    /// a type parameter `S: robodyn::Real` of the given name: constants are
+    /// `S::constant(literal)` (so rounded once for `f32`), the sines and
+    /// cosines `S::sin_cos_n`
+    Generic(&'a str),
+}
+
 /// The parameter an input is read from: `q`, `qd` or `qdd`.
 pub fn parameter_name(input: Input) -> &'static str {
     match input {
@@ -62,13 +73,14 @@ pub fn input_name(input: Input, index: usize) -> String {
     format!("{}{index}", parameter_name(input))
 }
 
-/// Emits the nodes that `outputs` need, naming the `robodyn` crate
-/// `runtime` (`::robodyn` unless renamed).
+/// Emits the nodes that `outputs` need, in `number`, naming the `robodyn`
+/// crate `runtime` (`::robodyn` unless renamed).
 pub fn emit_body(
     graph: &Graph,
     outputs: &[NodeId],
     binding: Outputs<'_>,
     runtime: &str,
+    number: Number<'_>,
 ) -> EmittedBody {
     let nodes = graph.nodes();
     // `uses` is adjusted below for the angles a `sin_cos_n` call reads.
@@ -77,6 +89,7 @@ pub fn emit_body(
     let mut writer = Writer {
         graph,
         runtime,
+        number,
         names: vec![None; nodes.len()],
         counts: OpCounts::default(),
         inputs: BTreeSet::new(),
@@ -103,9 +116,8 @@ pub fn emit_body(
 
     // The joint angles whose sine or cosine the outputs need. When there are
     // several and each is a function of the inputs alone (`q_i` or
-    // `q_i + offset`), one `sin_cos_n` call at the top computes them all: its
-    // lanes share SIMD registers (padded to an even count, which LLVM needs
-    // to vectorise).
+    // `q_i + offset`), one `sin_cos_n` call at the top computes them all:
+    // its lanes share SIMD registers (`Real::sin_cos_n`).
     let mut angles: Vec<NodeId> = Vec::new();
     for (id, node) in nodes.iter().enumerate() {
         if let (true, Node::Sin(arg) | Node::Cos(arg)) = (reachable[id], *node) {
@@ -125,14 +137,13 @@ pub fn emit_body(
             cosines.push(cosine);
             arguments.push(writer.expression(arg, Precedence::Sum).0);
         }
-        if angles.len() % 2 == 1 {
-            sines.push("_".into());
-            cosines.push("_".into());
-            arguments.push("0.0".into());
-        }
+        let function = match number {
+            Number::F64 => format!("{runtime}::__private::sin_cos_n"),
+            Number::Generic(scalar) => format!("{scalar}::sin_cos_n"),
+        };
         let _ = writeln!(
             statements,
-            "let ([{}], [{}]) = {runtime}::__private::sin_cos_n([{}]);",
+            "let ([{}], [{}]) = {function}([{}]);",
             sines.join(", "),
             cosines.join(", "),
             arguments.join(", ")
@@ -151,10 +162,12 @@ pub fn emit_body(
                 if angles_written.insert(arg) {
                     let (sine, cosine) = trig_binding(arg);
                     let argument = writer.expression(arg, Precedence::Sum).0;
-                    let _ = writeln!(
-                        statements,
-                        "let ({sine}, {cosine}) = {runtime}::__private::sin_cos({argument});"
-                    );
+                    let function = match number {
+                        Number::F64 => format!("{runtime}::__private::sin_cos"),
+                        Number::Generic(scalar) => format!("{scalar}::sin_cos"),
+                    };
+                    let _ =
+                        writeln!(statements, "let ({sine}, {cosine}) = {function}({argument});");
                     writer.counts.trig += 1;
                 }
             }
@@ -225,6 +238,7 @@ pub fn literal(value: f64) -> String {
 struct Writer<'a> {
     graph: &'a Graph,
     runtime: &'a str,
+    number: Number<'a>,
     /// the `let` name of each node bound so far
     names: Vec<Option<String>>,
     counts: OpCounts,
@@ -241,8 +255,15 @@ impl Writer<'_> {
             match self.graph.node(id) {
                 Node::Constant(bits) => {
                     let value = f64::from_bits(bits);
-                    let p = if value < 0.0 { Precedence::Unary } else { Precedence::Atom };
-                    (literal(value), p)
+                    match self.number {
+                        Number::F64 => {
+                            let p = if value < 0.0 { Precedence::Unary } else { Precedence::Atom };
+                            (literal(value), p)
+                        }
+                        Number::Generic(scalar) => {
+                            (format!("{scalar}::constant({})", literal(value)), Precedence::Atom)
+                        }
+                    }
                 }
                 Node::Variable(input, index) => {
                     self.inputs.insert((input, index));
@@ -273,8 +294,19 @@ impl Writer<'_> {
                 Node::Sign(a) => {
                     // One subtraction of the two comparisons' 0 or 1.
                     self.counts.add += 1;
-                    let inner = self.expression(a, Precedence::Sum).0;
-                    (format!("{}::__private::sign({inner})", self.runtime), Precedence::Atom)
+                    match self.number {
+                        Number::F64 => {
+                            let inner = self.expression(a, Precedence::Sum).0;
+                            (
+                                format!("{}::__private::sign({inner})", self.runtime),
+                                Precedence::Atom,
+                            )
+                        }
+                        Number::Generic(_) => {
+                            let inner = self.expression(a, Precedence::Atom).0;
+                            (format!("{inner}.sign()"), Precedence::Atom)
+                        }
+                    }
                 }
             }
         };

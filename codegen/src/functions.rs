@@ -25,6 +25,15 @@ impl Trait {
             Trait::ToolKinematics => "ToolKinematics",
         }
     }
+
+    /// The name of the trait's number-type parameter (`S: robodyn::Real`),
+    /// if it has one: its functions are emitted once, generic over it.
+    pub fn scalar(self) -> Option<&'static str> {
+        match self {
+            Trait::Dynamics => Some("S"),
+            Trait::ToolKinematics => None,
+        }
+    }
 }
 
 /// One dimension of an output.

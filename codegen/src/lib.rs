@@ -36,7 +36,7 @@ pub mod stats;
 pub mod trace;
 pub mod usage;
 
-use emit::{emit_body, parameter_name, EmittedBody, Outputs};
+use emit::{emit_body, parameter_name, EmittedBody, Number, Outputs};
 use functions::{FunctionSpec, Shape, Trait, FUNCTIONS};
 use robodyn_core::body::BodyChain;
 use robodyn_core::{LoadError, Robot};
@@ -158,10 +158,14 @@ impl GeneratedRobot {
             source = self.source
         );
         for trait_ in self.traits() {
+            let runtime = &self.runtime_path;
+            let (generics, scalar) = match trait_.scalar() {
+                Some(s) => (format!("<{s}: {runtime}::Real>"), format!(", {s}")),
+                None => (String::new(), String::new()),
+            };
             let _ = writeln!(
                 code,
-                "#[allow(clippy::all, clippy::pedantic, unused_parens)]\nimpl {}::{}<{}> for {type_name} {{",
-                self.runtime_path,
+                "#[allow(clippy::all, clippy::pedantic, unused_parens)]\nimpl{generics} {runtime}::{}<{}{scalar}> for {type_name} {{",
                 trait_.name(),
                 self.dof
             );
@@ -210,14 +214,14 @@ struct Context<'a> {
 }
 
 impl Context<'_> {
-    /// `RUNTIME::__private::SVector<f64, LEN>`
-    fn vector_type(&self, len: usize) -> String {
-        format!("{}::__private::SVector<f64, {len}>", self.runtime)
+    /// `RUNTIME::__private::SVector<ENTRY, LEN>`
+    fn vector_type(&self, entry: &str, len: usize) -> String {
+        format!("{}::__private::SVector<{entry}, {len}>", self.runtime)
     }
 
-    /// `RUNTIME::__private::SMatrix<f64, ROWS, COLUMNS>`
-    fn matrix_type(&self, rows: usize, columns: usize) -> String {
-        format!("{}::__private::SMatrix<f64, {rows}, {columns}>", self.runtime)
+    /// `RUNTIME::__private::SMatrix<ENTRY, ROWS, COLUMNS>`
+    fn matrix_type(&self, entry: &str, rows: usize, columns: usize) -> String {
+        format!("{}::__private::SMatrix<{entry}, {rows}, {columns}>", self.runtime)
     }
 }
 
@@ -225,11 +229,15 @@ impl Context<'_> {
 fn emit_function(spec: &FunctionSpec, traced: &Traced, context: &Context<'_>) -> GeneratedFunction {
     let (n, runtime) = (context.dof, context.runtime);
     let (graph, outputs) = (&traced.graph, &traced.outputs[..]);
+    let (number, entry) = match spec.trait_.scalar() {
+        Some(scalar) => (Number::Generic(scalar), scalar),
+        None => (Number::F64, "f64"),
+    };
     let (body, returns, result) = match spec.shape {
         Shape::Vector(len) => {
-            let body = emit_body(graph, outputs, Outputs::Inline, runtime);
+            let body = emit_body(graph, outputs, Outputs::Inline, runtime, number);
             let result = format!("{runtime}::__private::vector([{}])", body.outputs.join(", "));
-            (body, context.vector_type(len.size(n)), result)
+            (body, context.vector_type(entry, len.size(n)), result)
         }
         Shape::Symmetric => {
             // Upper triangle, row by row; `upper[i * n + j]` indexes it for `i <= j`.
@@ -243,20 +251,20 @@ fn emit_function(spec: &FunctionSpec, traced: &Traced, context: &Context<'_>) ->
                     names.push(format!("m{i}_{j}"));
                 }
             }
-            let body = emit_body(graph, &entries, Outputs::Bound(&names), runtime);
+            let body = emit_body(graph, &entries, Outputs::Bound(&names), runtime, number);
             let result =
                 matrix_literal(runtime, n, n, |i, j| &body.outputs[upper[i.min(j) * n + i.max(j)]]);
-            (body, context.matrix_type(n, n), result)
+            (body, context.matrix_type(entry, n, n), result)
         }
         Shape::Matrix(rows, columns) => {
             let (rows, columns) = (rows.size(n), columns.size(n));
-            let body = emit_body(graph, outputs, Outputs::Inline, runtime);
+            let body = emit_body(graph, outputs, Outputs::Inline, runtime, number);
             let result =
                 matrix_literal(runtime, rows, columns, |i, j| &body.outputs[i * columns + j]);
-            (body, context.matrix_type(rows, columns), result)
+            (body, context.matrix_type(entry, rows, columns), result)
         }
         Shape::Pose => {
-            let body = emit_body(graph, outputs, Outputs::Inline, runtime);
+            let body = emit_body(graph, outputs, Outputs::Inline, runtime, number);
             let rotation = matrix_literal(runtime, 3, 3, |i, j| &body.outputs[i * 3 + j]);
             let result = format!(
                 "{runtime}::__private::isometry({rotation}, {runtime}::__private::vector([{}]))",
@@ -269,7 +277,7 @@ fn emit_function(spec: &FunctionSpec, traced: &Traced, context: &Context<'_>) ->
     let parameters: String = spec
         .inputs
         .iter()
-        .map(|&input| format!(", {}: &{}", parameter_name(input), context.vector_type(n)))
+        .map(|&input| format!(", {}: &{}", parameter_name(input), context.vector_type(entry, n)))
         .collect();
     let reads: String =
         spec.inputs.iter().map(|&input| read_input(input, n, &body, runtime)).collect();
@@ -379,7 +387,7 @@ mod tests {
         let spec = FunctionSpec {
             name: "two_by_joints",
             doc: "A test matrix",
-            trait_: Trait::Dynamics,
+            trait_: Trait::ToolKinematics,
             inputs: &[Input::Position],
             traced: trace::Function::Gravity,
             shape: Shape::Matrix(Dim::Fixed(2), Dim::Joints),

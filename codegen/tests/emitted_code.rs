@@ -49,14 +49,15 @@ fn written_operations(code: &str) -> (usize, usize, usize) {
         .collect();
     let count =
         |pattern: &str| body.iter().map(|line| line.matches(pattern).count()).sum::<usize>();
-    // `sign(x)` is the difference of two comparisons.
-    let additions = count(" + ") + count(" - ") + count("__private::sign(");
-    let mut angles = count("__private::sin_cos(");
+    // `sign(x)` is the difference of two comparisons: `__private::sign(x)`
+    // in `f64` code, `x.sign()` in code generic over the number type.
+    let additions = count(" + ") + count(" - ") + count("__private::sign(") + count(".sign()");
+    let mut angles = count("__private::sin_cos(") + count("S::sin_cos(");
     for line in &body {
-        if let Some((_, rest)) = line.split_once("__private::sin_cos_n([") {
+        let call = line.split_once("__private::sin_cos_n([").or(line.split_once("S::sin_cos_n(["));
+        if let Some((_, rest)) = call {
             let arguments = rest.split_once("])").expect("sin_cos_n arguments close").0;
-            // The padding lane is no angle.
-            angles += arguments.split(", ").filter(|a| *a != "0.0").count();
+            angles += arguments.split(", ").count();
         }
     }
     (additions, count(" * "), angles)
@@ -98,7 +99,8 @@ fn generated_code_names_the_given_runtime_path() {
     let generated = GeneratedRobot::with_runtime_path(&robot, "puma560.yaml", "::my_robodyn");
     let code = generated.impl_items("Puma560");
     assert!(!code.contains("::robodyn"), "the default path is still named");
-    assert!(code.contains("impl ::my_robodyn::Dynamics<6> for Puma560 {"));
+    assert!(code.contains("impl<S: ::my_robodyn::Real> ::my_robodyn::Dynamics<6, S> for Puma560 {"));
+    assert!(code.contains("impl ::my_robodyn::ToolKinematics<6> for Puma560 {"));
     let private = code.matches("__private::").count();
     assert!(private > 0);
     assert_eq!(code.matches("::my_robodyn::__private::").count(), private);

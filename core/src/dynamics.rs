@@ -4,32 +4,35 @@ use crate::body::BodyModel;
 use crate::crba::{self, CrbaWork};
 use crate::gravity::{self, GravityWork};
 use crate::rnea::{self, RneaWork, Terms};
-use crate::Scalar;
+use crate::{Real, Scalar};
 use nalgebra::{SMatrix, SVector};
 
 /// The dynamics of an `N`-joint robot in state-space form,
-/// `tau = M(q) qdd + V(q, qd) + G(q) + friction(qd)`.
+/// `tau = M(q) qdd + V(q, qd) + G(q) + friction(qd)`, over the number type
+/// `S` ([`Real`]: `f64` by default, `f32`, or SIMD lanes of several states,
+/// [`crate::lanes`]).
 ///
 /// Implemented by [`NewtonEuler`] (any robot, read at run time) and by the
-/// code `#[robot_dynamics]` generates (one robot, specialised). Joint values
-/// are rad, rad/s, rad/s² (m, m/s, m/s² for prismatic joints); torques N·m
-/// (forces N).
-pub trait Dynamics<const N: usize> {
+/// code `#[robot_dynamics]` generates (one robot, specialised), both for
+/// every `S`. `Dynamics<6>` is `Dynamics<6, f64>`. Joint values are rad,
+/// rad/s, rad/s² (m, m/s, m/s² for prismatic joints); torques N·m (forces
+/// N).
+pub trait Dynamics<const N: usize, S: Real = f64> {
     /// M(q) qdd + V(q, qd) + G(q) + friction(qd)
     fn inverse_dynamics(
         &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        qdd: &SVector<f64, N>,
-    ) -> SVector<f64, N>;
+        q: &SVector<S, N>,
+        qd: &SVector<S, N>,
+        qdd: &SVector<S, N>,
+    ) -> SVector<S, N>;
     /// full symmetric mass matrix, reflected motor inertia included
-    fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N>;
+    fn mass_matrix(&self, q: &SVector<S, N>) -> SMatrix<S, N, N>;
     /// Coriolis and centrifugal torques V(q, qd), no friction
-    fn coriolis(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SVector<f64, N>;
+    fn coriolis(&self, q: &SVector<S, N>, qd: &SVector<S, N>) -> SVector<S, N>;
     /// gravity torques G(q)
-    fn gravity(&self, q: &SVector<f64, N>) -> SVector<f64, N>;
+    fn gravity(&self, q: &SVector<S, N>) -> SVector<S, N>;
     /// viscous * qd + coulomb * sign(qd), sign(0) = 0
-    fn friction(&self, qd: &SVector<f64, N>) -> SVector<f64, N>;
+    fn friction(&self, qd: &SVector<S, N>) -> SVector<S, N>;
 }
 
 /// A robot file with another number of joints than the solver was built for.
@@ -93,21 +96,21 @@ impl<const N: usize> NewtonEuler<N> {
         self.gravity
     }
 
-    fn run(&self, q: &SVector<f64, N>, terms: Terms<'_, f64>) -> SVector<f64, N> {
-        let mut work = [RneaWork::<f64>::new(); N];
-        let mut tau = SVector::<f64, N>::zeros();
+    fn run<S: Real>(&self, q: &SVector<S, N>, terms: Terms<'_, S>) -> SVector<S, N> {
+        let mut work = [RneaWork::<S>::new(); N];
+        let mut tau = SVector::<S, N>::zeros();
         rnea::rnea(&self.bodies, q.as_slice(), terms, &mut work, tau.as_mut_slice());
         tau
     }
 }
 
-impl<const N: usize> Dynamics<N> for NewtonEuler<N> {
+impl<const N: usize, S: Real> Dynamics<N, S> for NewtonEuler<N> {
     fn inverse_dynamics(
         &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        qdd: &SVector<f64, N>,
-    ) -> SVector<f64, N> {
+        q: &SVector<S, N>,
+        qd: &SVector<S, N>,
+        qdd: &SVector<S, N>,
+    ) -> SVector<S, N> {
         let terms = Terms {
             qd: Some(qd.as_slice()),
             qdd: Some(qdd.as_slice()),
@@ -120,21 +123,21 @@ impl<const N: usize> Dynamics<N> for NewtonEuler<N> {
         tau
     }
 
-    fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        let mut work = [CrbaWork::<f64>::new(); N];
-        let mut mass = SMatrix::<f64, N, N>::zeros();
+    fn mass_matrix(&self, q: &SVector<S, N>) -> SMatrix<S, N, N> {
+        let mut work = [CrbaWork::<S>::new(); N];
+        let mut mass = SMatrix::<S, N, N>::zeros();
         // Symmetric, so nalgebra's column-major storage reads the same as row-major.
         crba::mass_matrix(&self.bodies, q.as_slice(), &mut work, mass.as_mut_slice());
         mass
     }
 
-    fn coriolis(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SVector<f64, N> {
+    fn coriolis(&self, q: &SVector<S, N>, qd: &SVector<S, N>) -> SVector<S, N> {
         self.run(q, Terms { qd: Some(qd.as_slice()), qdd: None, gravity: None })
     }
 
-    fn gravity(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
-        let mut work = [GravityWork::<f64>::new(); N];
-        let mut tau = SVector::<f64, N>::zeros();
+    fn gravity(&self, q: &SVector<S, N>) -> SVector<S, N> {
+        let mut work = [GravityWork::<S>::new(); N];
+        let mut tau = SVector::<S, N>::zeros();
         gravity::gravity_torques(
             &self.bodies,
             q.as_slice(),
@@ -145,11 +148,12 @@ impl<const N: usize> Dynamics<N> for NewtonEuler<N> {
         tau
     }
 
-    fn friction(&self, qd: &SVector<f64, N>) -> SVector<f64, N> {
-        SVector::from_fn(|i, _| match self.bodies.get(i) {
-            Some(body) => friction_torque(body.viscous, body.coulomb, qd[i]),
-            None => 0.0,
-        })
+    fn friction(&self, qd: &SVector<S, N>) -> SVector<S, N> {
+        let mut tau = *qd;
+        for (tau_i, body) in tau.iter_mut().zip(&self.bodies) {
+            *tau_i = friction_torque(body.viscous, body.coulomb, *tau_i);
+        }
+        tau
     }
 }
 

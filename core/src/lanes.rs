@@ -151,6 +151,16 @@ macro_rules! lanes {
         impl Real for $name {
             type Lane = $scalar;
             const LANES: usize = $lanes;
+
+            #[inline(always)]
+            fn from_lanes(lane: impl FnMut(usize) -> $scalar) -> Self {
+                Self::from_array(core::array::from_fn(lane))
+            }
+
+            #[inline(always)]
+            fn lane(self, i: usize) -> $scalar {
+                self.to_array().get(i).copied().unwrap_or(0.0)
+            }
         }
     };
 }

@@ -20,6 +20,12 @@ pub trait Real: Scalar + Default + Send + Sync {
     /// `F32x8`.
     const LANES: usize;
 
+    /// A value from its lanes, `lane(i)` for `i` in `0..LANES`.
+    fn from_lanes(lane: impl FnMut(usize) -> Self::Lane) -> Self;
+
+    /// Lane `i` (zero for `i >= LANES`).
+    fn lane(self, i: usize) -> Self::Lane;
+
     /// `(sin, cos)` of `N` values at once (each lane as
     /// [`Scalar::sin_cos`] would give it, bit for bit).
     #[inline(always)]
@@ -37,10 +43,39 @@ impl Real for f64 {
     type Lane = f64;
     const LANES: usize = 1;
 
-    /// [`crate::trig::sin_cos_n`]: two angles per SSE2 register.
+    #[inline(always)]
+    fn from_lanes(mut lane: impl FnMut(usize) -> f64) -> Self {
+        lane(0)
+    }
+
+    #[inline(always)]
+    fn lane(self, i: usize) -> f64 {
+        if i == 0 {
+            self
+        } else {
+            0.0
+        }
+    }
+
+    /// [`crate::trig::sin_cos_n`]: two angles per SSE2 register. An odd
+    /// count goes pair by pair, the last padded (LLVM keeps an odd-length
+    /// array's lanes scalar), so that callers need not pad.
     #[inline(always)]
     fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-        crate::trig::sin_cos_n(x)
+        if N % 2 == 0 {
+            return crate::trig::sin_cos_n(x);
+        }
+        let (mut sin, mut cos) = ([0.0; N], [0.0; N]);
+        let pairs = x.chunks(2).zip(sin.chunks_mut(2).zip(cos.chunks_mut(2)));
+        for (x, (sin, cos)) in pairs {
+            let pair = [x.first().copied().unwrap_or(0.0), x.get(1).copied().unwrap_or(0.0)];
+            let (s, c) = crate::trig::sin_cos_n(pair);
+            for ((out, value), (out_c, value_c)) in sin.iter_mut().zip(s).zip(cos.iter_mut().zip(c))
+            {
+                (*out, *out_c) = (value, value_c);
+            }
+        }
+        (sin, cos)
     }
 }
 
@@ -72,6 +107,20 @@ impl Scalar for f32 {
 impl Real for f32 {
     type Lane = f32;
     const LANES: usize = 1;
+
+    #[inline(always)]
+    fn from_lanes(mut lane: impl FnMut(usize) -> f32) -> Self {
+        lane(0)
+    }
+
+    #[inline(always)]
+    fn lane(self, i: usize) -> f32 {
+        if i == 0 {
+            self
+        } else {
+            0.0
+        }
+    }
 
     #[inline(always)]
     fn sin_cos_n<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {

@@ -35,15 +35,15 @@ pub mod __private {
 
     /// A vector from its entries.
     #[inline(always)]
-    pub const fn vector<const N: usize>(entries: [f64; N]) -> SVector<f64, N> {
+    pub const fn vector<T: Copy, const N: usize>(entries: [T; N]) -> SVector<T, N> {
         SVector::from_array_storage(ArrayStorage([entries]))
     }
 
     /// A matrix from its columns.
     #[inline(always)]
-    pub const fn matrix<const R: usize, const C: usize>(
-        columns: [[f64; R]; C],
-    ) -> SMatrix<f64, R, C> {
+    pub const fn matrix<T: Copy, const R: usize, const C: usize>(
+        columns: [[T; R]; C],
+    ) -> SMatrix<T, R, C> {
         SMatrix::from_array_storage(ArrayStorage(columns))
     }
 
@@ -51,7 +51,7 @@ pub mod __private {
     /// generated code reads its inputs through this rather than through
     /// nalgebra's storage.
     #[inline(always)]
-    pub const fn entries<const N: usize>(vector: &SVector<f64, N>) -> [f64; N] {
+    pub const fn entries<T: Copy, const N: usize>(vector: &SVector<T, N>) -> [T; N] {
         let [column] = vector.data.0;
         column
     }
@@ -64,5 +64,13 @@ pub mod __private {
     /// `(sin x, cos x)` within 1 ulp of `libm::sincos` and faster
     /// (branch-free quadrant), and the same for several angles at once
     /// (`robodyn_core::trig`).
-    pub use robodyn_core::trig::{sin_cos, sin_cos_n};
+    pub use robodyn_core::trig::sin_cos;
+
+    /// The sines and cosines of several angles at once, as generated `f64`
+    /// code calls it: [`robodyn_core::Real::sin_cos_n`] of `f64` (SIMD
+    /// pairs, any count).
+    #[inline(always)]
+    pub fn sin_cos_n<const N: usize>(angles: [f64; N]) -> ([f64; N], [f64; N]) {
+        <f64 as robodyn_core::Real>::sin_cos_n(angles)
+    }
 }
