@@ -1,8 +1,10 @@
 //! Generated functions and the generic solver never touch the heap: a
 //! counting global allocator sees no allocation during the calls.
 
+use robodyn::batch::Batch;
+use robodyn::lanes::{F32x8, F64x4};
 use robodyn::nalgebra::SVector;
-use robodyn::{Dynamics, NewtonEuler};
+use robodyn::{Dynamics, NewtonEuler, Real, ToolKinematics};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
@@ -78,4 +80,43 @@ fn dynamics_functions_do_not_allocate() {
     let generic = NewtonEuler::<6>::new(&robodyn::Robot::from_yaml_file(path).expect("loads"))
         .expect("6 joints");
     assert_eq!(count(&generic), 0, "generic NewtonEuler");
+    // The generated kinematics too.
+    let q = SVector::<f64, 6>::repeat(0.4);
+    let before = allocations();
+    let pose = std::hint::black_box(Puma560.tool_pose(&q));
+    let jacobian = std::hint::black_box(Puma560.tool_jacobian(&q));
+    let bias = std::hint::black_box(Puma560.tool_bias_acceleration(&q, &q));
+    assert_eq!(allocations() - before, 0, "generated tool kinematics");
+    assert!(pose
+        .translation
+        .vector
+        .iter()
+        .chain(jacobian.iter())
+        .chain(bias.iter())
+        .all(|x| x.is_finite()));
+
+    // And every batch function, on every lane type, generated and generic.
+    fn batch<const N: usize, S: Real, R: Dynamics<N, S>>(robot: &R, what: &str)
+    where
+        S::Lane: From<f32>,
+    {
+        let states = 37;
+        let value = |x: f32| S::Lane::from(x);
+        let q = vec![SVector::<S::Lane, N>::repeat(value(0.4)); states];
+        let qd = vec![SVector::<S::Lane, N>::repeat(value(-0.7)); states];
+        let qdd = vec![SVector::<S::Lane, N>::repeat(value(1.1)); states];
+        let mut tau = vec![SVector::<S::Lane, N>::zeros(); states];
+        let mut m = vec![robodyn::nalgebra::SMatrix::<S::Lane, N, N>::zeros(); states];
+        let before = allocations();
+        Batch::<S>::inverse_dynamics(robot, &q, &qd, &qdd, &mut tau).expect("lengths");
+        Batch::<S>::mass_matrix(robot, &q, &mut m).expect("lengths");
+        Batch::<S>::coriolis(robot, &q, &qd, &mut tau).expect("lengths");
+        Batch::<S>::gravity(robot, &q, &mut tau).expect("lengths");
+        assert_eq!(allocations() - before, 0, "{what}: batch on {}", std::any::type_name::<S>());
+    }
+    batch::<6, F64x4, _>(&Puma560, "generated puma560");
+    batch::<6, F32x8, _>(&Puma560, "generated puma560");
+    batch::<12, F64x4, _>(&Chain12, "generated chain12");
+    batch::<6, F64x4, _>(&generic, "generic");
+    batch::<6, F32x8, _>(&generic, "generic");
 }

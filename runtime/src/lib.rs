@@ -13,6 +13,7 @@ extern crate std;
 
 pub use robodyn_core::*;
 pub mod analysis;
+pub mod batch;
 pub mod kinematics;
 pub mod trajectory;
 
