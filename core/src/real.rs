@@ -66,14 +66,17 @@ impl Real for f64 {
             return crate::trig::sin_cos_n(x);
         }
         let (mut sin, mut cos) = ([0.0; N], [0.0; N]);
-        let pairs = x.chunks(2).zip(sin.chunks_mut(2).zip(cos.chunks_mut(2)));
-        for (x, (sin, cos)) in pairs {
-            let pair = [x.first().copied().unwrap_or(0.0), x.get(1).copied().unwrap_or(0.0)];
-            let (s, c) = crate::trig::sin_cos_n(pair);
-            for ((out, value), (out_c, value_c)) in sin.iter_mut().zip(s).zip(cos.iter_mut().zip(c))
-            {
-                (*out, *out_c) = (value, value_c);
-            }
+        let (pairs, last) = x.as_chunks::<2>();
+        let (sin_pairs, sin_last) = sin.as_chunks_mut::<2>();
+        let (cos_pairs, cos_last) = cos.as_chunks_mut::<2>();
+        for ((pair, s), c) in pairs.iter().zip(sin_pairs).zip(cos_pairs) {
+            (*s, *c) = crate::trig::sin_cos_n(*pair);
+        }
+        if let (Some(&x), Some(s), Some(c)) =
+            (last.first(), sin_last.first_mut(), cos_last.first_mut())
+        {
+            let ([sin_x, _], [cos_x, _]) = crate::trig::sin_cos_n([x, 0.0]);
+            (*s, *c) = (sin_x, cos_x);
         }
         (sin, cos)
     }

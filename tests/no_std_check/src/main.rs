@@ -1,10 +1,20 @@
 //! Links generated dynamics without std: two robots through the macro, one
-//! through the build-script path.
+//! through the build-script path, every generated function in `f64`, `f32`
+//! and both lane types, the generated tool kinematics, and the batch
+//! helpers.
+//!
+//! It is also the proof that none of them can panic: the panic handler
+//! calls a function that exists nowhere, so the link fails if any panic
+//! path survives optimisation in what `main` reaches (the linker drops the
+//! handler, and with it the undefined reference, only when nothing calls
+//! it).
 #![no_std]
 #![no_main]
 
 use core::hint::black_box;
-use robodyn::Dynamics;
+use robodyn::lanes::{F32x8, F64x4};
+use robodyn::nalgebra::{SMatrix, SVector};
+use robodyn::{batch, Dynamics, Real, ToolKinematics};
 
 #[robodyn::robot_dynamics("../../robots/puma560.yaml")]
 struct Puma560;
@@ -17,21 +27,70 @@ mod seed_arm {
     include!(concat!(env!("OUT_DIR"), "/seed_arm.rs"));
 }
 
-fn exercise<const N: usize, R: Dynamics<N>>(robot: &R) -> f64 {
-    let q = black_box(robodyn::nalgebra::SVector::<f64, N>::repeat(0.3));
-    let qd = black_box(robodyn::nalgebra::SVector::<f64, N>::repeat(-0.2));
-    let qdd = black_box(robodyn::nalgebra::SVector::<f64, N>::repeat(1.0));
+/// The five dynamics functions on `S`, summed into lane 0 of the result.
+fn exercise<const N: usize, S: Real, R: Dynamics<N, S>>(robot: &R) -> S {
+    let q = black_box(SVector::<S, N>::repeat(S::constant(0.3)));
+    let qd = black_box(SVector::<S, N>::repeat(S::constant(-0.2)));
+    let qdd = black_box(SVector::<S, N>::repeat(S::constant(1.0)));
     let tau = robot.inverse_dynamics(&q, &qd, &qdd);
     let mass = robot.mass_matrix(&q);
     let coriolis = robot.coriolis(&q, &qd);
     let gravity = robot.gravity(&q);
     let friction = robot.friction(&qd);
-    tau.sum() + mass.sum() + coriolis.sum() + gravity.sum() + friction.sum()
+    let mut total = S::constant(0.0);
+    for x in tau.iter().chain(mass.iter()).chain(coriolis.iter()).chain(gravity.iter()) {
+        total += *x;
+    }
+    for x in friction.iter() {
+        total += *x;
+    }
+    total
+}
+
+/// Every number type, the tool kinematics and the batch helpers of one robot.
+fn exercise_all<const N: usize, R>(robot: &R) -> f64
+where
+    R: Dynamics<N, f64>
+        + Dynamics<N, f32>
+        + Dynamics<N, F64x4>
+        + Dynamics<N, F32x8>
+        + ToolKinematics<N>,
+{
+    let mut total = exercise::<N, f64, R>(robot);
+    total += f64::from(exercise::<N, f32, R>(robot));
+    total += exercise::<N, F64x4, R>(robot).lane(3);
+    total += f64::from(exercise::<N, F32x8, R>(robot).lane(7));
+
+    let q = black_box(SVector::<f64, N>::repeat(0.3));
+    let pose = robot.tool_pose(&q);
+    total += pose.translation.vector.sum() + pose.rotation.w;
+    total += robot.tool_jacobian(&q).sum() + robot.tool_bias_acceleration(&q, &q).sum();
+
+    // Seven states: one whole pass of four and a padded one.
+    let states = black_box([SVector::<f64, N>::repeat(0.1); 7]);
+    let mut out = [SVector::<f64, N>::zeros(); 7];
+    let mut m = [SMatrix::<f64, N, N>::zeros(); 7];
+    let results = [
+        batch::inverse_dynamics(robot, &states, &states, &states, &mut out),
+        batch::coriolis(robot, &states, &states, &mut out),
+        batch::gravity(robot, &states, &mut out),
+        batch::mass_matrix(robot, &states, &mut m),
+        // A mismatch is an error, not a panic.
+        batch::gravity(robot, &states, &mut out[..3]),
+    ];
+    let errors = results.iter().filter(|r| r.is_err()).count();
+    total + out.iter().map(|v| v.sum()).sum::<f64>() + m[6].sum() + errors as f64
+}
+
+extern "C" {
+    /// Defined nowhere: referencing it fails the link.
+    fn robodyn_no_std_check_found_a_reachable_panic() -> !;
 }
 
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
-    loop {}
+    // SAFETY: never called; its reference fails the link if this handler is kept.
+    unsafe { robodyn_no_std_check_found_a_reachable_panic() }
 }
 
 /// The prebuilt `core` of the host target was compiled with unwinding and
@@ -42,7 +101,8 @@ pub extern "C" fn rust_eh_personality() {}
 /// The C runtime's entry point calls this.
 #[no_mangle]
 pub extern "C" fn main(_argc: i32, _argv: *const *const u8) -> i32 {
-    let total = exercise(&Puma560) + exercise(&Panda) + exercise(&seed_arm::SeedArm);
+    let total =
+        exercise_all(&Puma560) + exercise_all(&Panda) + exercise_all(&seed_arm::SeedArm);
     let shapes_match = seed_arm::SeedArm::DOF + Puma560::DOF + Panda::DOF == 19
         && seed_arm::SeedArm::NAME == "seed_arm"
         && Puma560::NAME == "puma560"
