@@ -62,7 +62,7 @@ impl Real for f64 {
     /// array's lanes scalar), so that callers need not pad.
     #[inline(always)]
     fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-        if N % 2 == 0 {
+        if N.is_multiple_of(2) {
             return crate::trig::sin_cos_n(x);
         }
         let (mut sin, mut cos) = ([0.0; N], [0.0; N]);
