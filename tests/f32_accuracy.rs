@@ -62,7 +62,8 @@ where
         let draw = |rng: &mut Rng, scale: f64| -> SVector<f64, N> {
             SVector::from_fn(|_, _| f64::from(rng.uniform(-scale, scale) as f32))
         };
-        let (q, qd, qdd) = (draw(&mut rng, 3.14), draw(&mut rng, 3.0), draw(&mut rng, 10.0));
+        let (q, qd, qdd) =
+            (draw(&mut rng, std::f64::consts::PI), draw(&mut rng, 3.0), draw(&mut rng, 10.0));
         let (q32, qd32, qdd32) = (to_f32(&q), to_f32(&qd), to_f32(&qdd));
         worst[0].add(
             &Dynamics::<N, f32>::inverse_dynamics(robot, &q32, &qd32, &qdd32),
@@ -117,7 +118,7 @@ with_bundled_robots!(generated_f32);
 
 #[test]
 fn generic_f32_on_random_robots_against_f64() {
-    let mut rng = Rng::new(0x5eed_f32);
+    let mut rng = Rng::new(0x05ee_df32);
     println!("| random robot (generic) | {} |", FUNCTIONS.join(" | "));
     for index in 0..8 {
         let convention = if index % 2 == 0 {

@@ -177,7 +177,7 @@ impl Recorder {
         qdd: &[f64],
     ) -> Result<(), String> {
         self.index = k;
-        self.keep = k % self.stride == 0 || k + 1 == self.samples;
+        self.keep = k.is_multiple_of(self.stride) || k + 1 == self.samples;
         let all = [t, position.x, position.y, position.z];
         let values = all.iter().chain(q).chain(qd).chain(qdd);
         self.row_head.clear();

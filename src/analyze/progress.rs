@@ -44,7 +44,7 @@ impl Progress {
 
     /// `done` samples are finished.
     pub fn tick(&mut self, done: usize) {
-        if !self.enabled || done % CHECK_EVERY != 0 || done >= self.total {
+        if !self.enabled || !done.is_multiple_of(CHECK_EVERY) || done >= self.total {
             return;
         }
         let now = Instant::now();
