@@ -111,6 +111,9 @@ fn reference_copies_match_shared() {
                 entry.expect("a directory entry").file_name().into_string().expect("UTF-8")
             })
             .filter(|name| !name.ends_with(".yaml"))
+            // robodyn's own tool-kinematics reference, not a copy (see
+            // tests/reference_kinematics.rs)
+            .filter(|name| name != "kinematics")
             .collect()
     };
     let copied = names(&copies);

@@ -1,13 +1,19 @@
 // Pinocchio's rnea, crba, computeGeneralizedGravity and nonLinearEffects on a
-// robodyn robot file (converted by robot_to_pinocchio.py), on the same pool of
-// random states as benches/dynamics.rs, after checking Pinocchio's results
-// against robodyn's generic solver on a few states.
+// robodyn robot file (converted by helper.py), and the pose and Jacobian of a
+// frame at the tool, on the same pool of random states as
+// benches/dynamics.rs, after checking Pinocchio's results against robodyn's
+// generic solver and generic kinematics on a few states.
 //
 //   bench ROBOT.pin CHECK.txt NAME
 //
-// CHECK.txt: per state q, qd, qdd, then robodyn's M (row-major), V and G.
+// CHECK.txt: per state q, qd, qdd, then robodyn's M (row-major), V and G,
+// the tool pose (rotation row-major, translation), the tool Jacobian (6 x n,
+// row-major) and Jd qd.
 // Prints one line per function: "NAME FUNCTION NS_PER_CALL".
 #include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/frames.hpp>
+#include <pinocchio/algorithm/jacobian.hpp>
+#include <pinocchio/algorithm/kinematics.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody.hpp>
 
@@ -45,6 +51,7 @@ static pin::Inertia read_inertia(std::istream &in) {
 struct Robot {
   pin::Model model;
   VectorXd offset;
+  pin::FrameIndex tool;  // a frame at the tool point, on the last joint
 };
 
 static Robot load(const char *path) {
@@ -73,6 +80,7 @@ static Robot load(const char *path) {
   pin::SE3 tool = read_se3(in);
   pin::Inertia payload = read_inertia(in);
   robot.model.appendBodyToJoint(parent, payload, tool);
+  robot.tool = robot.model.addFrame(pin::Frame("tool", parent, tool, pin::OP_FRAME));
   for (int i = 0; i < n; ++i) robot.model.armature[i] = armature[i];
   if (!in) throw std::runtime_error(std::string("malformed ") + path);
   return robot;
@@ -118,13 +126,20 @@ static double check(const Robot &robot, const char *path) {
   double worst = 0.0;
   for (int k = 0; k < count; ++k) {
     VectorXd q(n), qd(n), qdd(n), v(n), g(n);
-    Eigen::MatrixXd m(n, n);
+    Eigen::MatrixXd m(n, n), jacobian(6, n);
+    Eigen::Matrix3d rotation;
+    Eigen::Vector3d translation;
+    pin::Motion::Vector6 bias;
     for (int i = 0; i < n; ++i) in >> q[i];
     for (int i = 0; i < n; ++i) in >> qd[i];
     for (int i = 0; i < n; ++i) in >> qdd[i];
     for (int i = 0; i < n * n; ++i) in >> m(i / n, i % n);
     for (int i = 0; i < n; ++i) in >> v[i];
     for (int i = 0; i < n; ++i) in >> g[i];
+    for (int i = 0; i < 9; ++i) in >> rotation(i / 3, i % 3);
+    for (int i = 0; i < 3; ++i) in >> translation[i];
+    for (int i = 0; i < 6 * n; ++i) in >> jacobian(i / n, i % n);
+    for (int i = 0; i < 6; ++i) in >> bias[i];
     q += robot.offset;
     auto err = [&](const Eigen::MatrixXd &a, const Eigen::MatrixXd &b) {
       double scale = std::max(1.0, std::max(a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff()));
@@ -137,6 +152,17 @@ static double check(const Robot &robot, const char *path) {
     worst = std::max(worst, err(data.M, m));
     worst = std::max(worst, err(pin::computeGeneralizedGravity(model, data, q), g));
     worst = std::max(worst, err(pin::nonLinearEffects(model, data, q, qd), v + g));
+    pin::forwardKinematics(model, data, q);
+    const pin::SE3 &pose = pin::updateFramePlacement(model, data, robot.tool);
+    worst = std::max(worst, err(pose.rotation(), rotation));
+    worst = std::max(worst, err(pose.translation(), translation));
+    Eigen::MatrixXd j = Eigen::MatrixXd::Zero(6, n);
+    pin::computeFrameJacobian(model, data, q, robot.tool, pin::LOCAL_WORLD_ALIGNED, j);
+    worst = std::max(worst, err(j, jacobian));
+    // Jd qd: the classical acceleration (of the tool point) at qdd = 0.
+    pin::forwardKinematics(model, data, q, qd, VectorXd::Zero(n));
+    pin::Motion a = pin::getFrameClassicalAcceleration(model, data, robot.tool, pin::LOCAL_WORLD_ALIGNED);
+    worst = std::max(worst, err(a.toVector(), bias));
   }
   if (!in) throw std::runtime_error(std::string("malformed ") + path);
   return worst;
@@ -171,7 +197,9 @@ int main(int argc, char **argv) {
     Robot robot = load(argv[1]);
     const char *name = argv[3];
     double error = check(robot, argv[2]);
-    std::fprintf(stderr, "%s: Pinocchio vs robodyn's generic solver, worst relative difference %.2e\n", name, error);
+    std::fprintf(stderr,
+                 "%s: Pinocchio vs robodyn's generic solver and kinematics, worst relative difference %.2e\n", name,
+                 error);
     if (!(error < 1e-9)) {
       std::fprintf(stderr, "%s: Pinocchio's model does not match robodyn's\n", name);
       return 1;
@@ -195,8 +223,29 @@ int main(int argc, char **argv) {
       pin::computeGeneralizedGravity(model, data, s.q);
       return data.g[0];
     });
+    // The tool pose: the joint placements, then the tool frame's.
+    double pose = time_ns(states, [&](const State &s) {
+      pin::forwardKinematics(model, data, s.q);
+      return pin::updateFramePlacement(model, data, robot.tool).translation()[0];
+    });
+    // The tool Jacobian in one call, and as the three calls of the usual
+    // pattern (joint placements, all joint Jacobians, the frame's from them).
+    Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian = Eigen::MatrixXd::Zero(6, model.nv);
+    double frame_jacobian = time_ns(states, [&](const State &s) {
+      pin::computeFrameJacobian(model, data, s.q, robot.tool, pin::LOCAL_WORLD_ALIGNED, jacobian);
+      return jacobian(0, 0);
+    });
+    double joint_jacobians = time_ns(states, [&](const State &s) {
+      pin::forwardKinematics(model, data, s.q);
+      pin::computeJointJacobians(model, data);
+      pin::getFrameJacobian(model, data, robot.tool, pin::LOCAL_WORLD_ALIGNED, jacobian);
+      return jacobian(0, 0);
+    });
     std::printf("%s rnea %.1f\n%s crba %.1f\n%s nonLinearEffects %.1f\n%s computeGeneralizedGravity %.1f\n",
                 name, rnea, name, crba, name, nle, name, gravity);
+    std::printf("%s forwardKinematics+updateFramePlacement %.1f\n%s computeFrameJacobian %.1f\n"
+                "%s forwardKinematics+computeJointJacobians+getFrameJacobian %.1f\n",
+                name, pose, name, frame_jacobian, name, joint_jacobians);
   } catch (const std::exception &e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

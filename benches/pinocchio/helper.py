@@ -6,6 +6,8 @@
     helper.py check STATES.json EVAL.json > CHECK.txt
     helper.py table SUMMARY.json PINOCCHIO.txt  the side-by-side table
 
+(kinematics_reference.py builds the same model in Python, from `chain`.)
+
 `model` converts a robodyn robot file (docs/robot-description.md) into the
 plain numbers bench.cpp builds its Pinocchio model from, straight from the
 Denavit-Hartenberg table (not from robodyn's body chain: an independent
@@ -22,7 +24,8 @@ Each joint i becomes one Pinocchio joint about (or along) its own z axis:
     modified  revolute   P = Rx(alpha) Tx(a),     L = Tz(d)
               prismatic  P = Rx(alpha) Tx(a) Rz(theta), L = 1
 
-and the payload sits at L(n) * tool after the last joint. Motor inertia
+and the payload sits at L(n) * tool after the last joint, where bench.cpp
+also puts a frame for the tool pose and Jacobian. Motor inertia
 (gear_ratio^2 * inertia) is Pinocchio's armature. Friction is not modelled
 (Pinocchio has none): bench.cpp compares the rigid-body terms.
 
@@ -127,15 +130,17 @@ def emit(t):
     return " ".join(repr(float(v)) for v in list(t[:3, :3].reshape(9)) + list(t[:3, 3]))
 
 
-def model(path):
+def chain(path):
+    """The robot file as Pinocchio joints (the docstring's table): gravity,
+    per joint (prismatic, offset, placement, link, (mass, com, inertia),
+    armature), the tool placement on the last joint and the payload."""
     with open(path) as f:
         robot = yaml.safe_load(f)
     modified = robot.get("convention", "standard") == "modified"
     gravity = [number(v) for v in robot.get("gravity", [0, 0, -9.80665])]
-    joints = robot["joints"]
-    out = [str(len(joints)), " ".join(repr(g) for g in gravity)]
+    joints = []
     previous = pose(robot.get("base"))  # L(i-1), with the base pose folded into joint 1
-    for joint in joints:
+    for joint in robot["joints"]:
         prismatic = joint.get("type", "revolute") == "prismatic"
         a = number(joint.get("a", 0), "length")
         alpha = number(joint.get("alpha", 0), "angle")
@@ -153,15 +158,36 @@ def model(path):
             after = x_step if prismatic else transform(None, (0, 0, d)) @ x_step
         motor = joint.get("motor") or {}
         armature = number(motor.get("gear_ratio", 0)) ** 2 * number(motor.get("inertia", 0)) if motor else 0.0
-        m, com, entries = inertia(joint.get("link"))
-        out.append(
-            f"{1 if prismatic else 0} {offset!r} {emit(previous @ before)} {emit(after)} {m!r} "
-            + " ".join(repr(v) for v in com + entries)
-            + f" {armature!r}"
+        joints.append(
+            {
+                "prismatic": prismatic,
+                "offset": offset,
+                "placement": previous @ before,
+                "link": after,
+                "inertia": inertia(joint.get("link")),
+                "armature": armature,
+            }
         )
         previous = after
-    m, com, entries = inertia(robot.get("payload"))
-    out.append(f"{emit(previous @ pose(robot.get('tool')))} {m!r} " + " ".join(repr(v) for v in com + entries))
+    return {
+        "gravity": gravity,
+        "joints": joints,
+        "tool": previous @ pose(robot.get("tool")),
+        "payload": inertia(robot.get("payload")),
+    }
+
+
+def model(path):
+    robot = chain(path)
+    out = [str(len(robot["joints"])), " ".join(repr(g) for g in robot["gravity"])]
+    for joint in robot["joints"]:
+        m, com, entries = joint["inertia"]
+        out.append(
+            f"{1 if joint['prismatic'] else 0} {joint['offset']!r} {emit(joint['placement'])} {emit(joint['link'])}"
+            f" {m!r} " + " ".join(repr(v) for v in com + entries) + f" {joint['armature']!r}"
+        )
+    m, com, entries = robot["payload"]
+    out.append(f"{emit(robot['tool'])} {m!r} " + " ".join(repr(v) for v in com + entries))
     print("\n".join(out))
 
 
@@ -183,7 +209,9 @@ def states(path):
 
 
 def check(states_path, eval_path):
-    """Per state: q, qd, qdd, then robodyn's M (row-major), V and G."""
+    """Per state: q, qd, qdd, then robodyn's M (row-major), V and G, the tool
+    pose (rotation row-major, translation), the tool Jacobian (row-major) and
+    Jd qd."""
     with open(states_path) as f:
         given = json.load(f)["states"]
     with open(eval_path) as f:
@@ -191,6 +219,8 @@ def check(states_path, eval_path):
     lines = [str(len(given))]
     for s, r in zip(given, results, strict=True):
         values = s["q"] + s["qd"] + s["qdd"] + [x for row in r["M"] for x in row] + r["V"] + r["G"]
+        values += [x for row in r["tool_pose"]["rotation"] for x in row] + r["tool_pose"]["translation"]
+        values += [x for row in r["tool_jacobian"] for x in row] + r["tool_bias_acceleration"]
         lines.append(" ".join(repr(float(v)) for v in values))
     print("\n".join(lines))
 
@@ -201,6 +231,9 @@ PAIRS = [
     ("mass_matrix", "crba", "Pinocchio fills the upper triangle only"),
     ("coriolis", "nonLinearEffects", "Pinocchio's is V + G"),
     ("gravity", "computeGeneralizedGravity", ""),
+    ("tool_pose", "forwardKinematics+updateFramePlacement", ""),
+    ("tool_jacobian", "computeFrameJacobian", "LOCAL_WORLD_ALIGNED"),
+    ("tool_jacobian", "forwardKinematics+computeJointJacobians+getFrameJacobian", "the same, the usual three calls"),
 ]
 
 
@@ -214,8 +247,9 @@ def table(summary_path, pinocchio_path):
             pin[robot, function] = float(ns)
             if robot not in order:
                 order.append(robot)
+    width = max(len(pin_function) for _, pin_function, _ in PAIRS)
     print(
-        f"{'robot':<10} {'robodyn':<17} {'generated':>10} {'generic':>9} {'Pinocchio':<26} {'ns':>7}"
+        f"{'robot':<10} {'robodyn':<17} {'generated':>10} {'generic':>9} {'Pinocchio':<{width}} {'ns':>7}"
         f" {'pin/gen':>8} {'pin/generic':>11}  note"
     )
     for robot in order:
@@ -228,7 +262,7 @@ def table(summary_path, pinocchio_path):
             generic = ours[robot][function]["generic_ns"]
             p = pin[robot, pin_function]
             print(
-                f"{robot:<10} {function:<17} {generated:>10.1f} {generic:>9.1f} {pin_function:<26} {p:>7.1f}"
+                f"{robot:<10} {function:<17} {generated:>10.1f} {generic:>9.1f} {pin_function:<{width}} {p:>7.1f}"
                 f" {p / generated:>7.2f}x {p / generic:>10.2f}x  {note}"
             )
 

@@ -3,6 +3,9 @@
 # files and the same state pool. Not part of `cargo test` or CI.
 #
 #   bash benches/pinocchio/run.sh [ROBOT ...]      default: seed_arm puma560 panda_mdh chain12
+#   bash benches/pinocchio/run.sh kinematics-reference [ROBOT ...]
+#       only step 1, then kinematics_reference.py (default: every robot of
+#       robots/): writes tests/data/reference/kinematics/ROBOT.json
 #
 # 1. a virtual environment with `pin` (Pinocchio 4.1.0), `cmeel-eigen` and
 #    PyYAML (in $PIN_VENV, default target/pinocchio-venv; reused when there);
@@ -11,15 +14,24 @@
 #    only: every algorithm is compiled here, for this CPU;
 # 3. per robot: helper.py reads the robot file (its D-H table, not robodyn's
 #    body chain), bench.cpp checks Pinocchio's rnea, crba, gravity and
-#    nonLinearEffects against `robodyn eval` on 8 states (to 1e-9), then times
-#    them on the 16,384 states of benches/dynamics.rs;
+#    nonLinearEffects, and the tool frame's pose, Jacobian and classical
+#    acceleration (LOCAL_WORLD_ALIGNED), against `robodyn eval` on 8 states
+#    (to 1e-9), then times the four, the tool pose (forwardKinematics +
+#    updateFramePlacement) and the tool Jacobian (computeFrameJacobian, and
+#    forwardKinematics + computeJointJacobians + getFrameJacobian) on the
+#    16,384 states of benches/dynamics.rs;
 # 4. unless SKIP_CARGO_BENCH=1, `cargo bench --bench dynamics` for the same
 #    robots, then one table: robodyn generated and generic beside Pinocchio.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 root=$(pwd)
+command=bench
+if [ "${1:-}" = kinematics-reference ]; then
+    command=kinematics-reference
+    shift
+fi
 robots=("$@")
-[ ${#robots[@]} -gt 0 ] || robots=(seed_arm puma560 panda_mdh chain12)
+[ ${#robots[@]} -gt 0 ] || [ $command != bench ] || robots=(seed_arm puma560 panda_mdh chain12)
 target=${CARGO_TARGET_DIR:-$root/target}
 venv=${PIN_VENV:-$target/pinocchio-venv}
 work=$target/pinocchio
@@ -30,6 +42,9 @@ if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c "import pinocchio, yam
     "$venv/bin/pip" install --quiet "pin==4.1.0" cmeel-eigen pyyaml
 fi
 py=$venv/bin/python
+if [ $command = kinematics-reference ]; then
+    exec "$py" benches/pinocchio/kinematics_reference.py ${robots[@]+"${robots[@]}"}
+fi
 prefix=$("$py" -c "import site; print(site.getsitepackages()[0])")/cmeel.prefix
 [ -d "$prefix/include/pinocchio" ] || { echo "no Pinocchio headers under $prefix" >&2; exit 1; }
 echo "Pinocchio $("$py" -c 'import pinocchio; print(pinocchio.__version__)'), headers in $prefix/include" >&2

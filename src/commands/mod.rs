@@ -1,7 +1,9 @@
 //! One function per subcommand; each returns what to print or the error line.
 
+use robodyn::kinematics::{Kinematics, ToolKinematics};
+use robodyn::nalgebra::{SMatrix, SVector};
 use robodyn::{DynamicNewtonEuler, JointType, Robot};
-use serde_json::{json, Value};
+use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -81,6 +83,7 @@ pub fn eval(robot_path: &Path, states_path: &Path) -> Result<String, String> {
         .ok_or_else(|| format!("{}: expected {{\"states\": [...]}}", states_path.display()))?;
     let solver = DynamicNewtonEuler::new(&robot);
     let dof = solver.dof();
+    let tool = tool_kinematics(&robot)?;
     let mut results = Vec::with_capacity(states.len());
     let mismatch = |e: robodyn::DofMismatch| e.to_string();
     for (index, state) in states.iter().enumerate() {
@@ -89,7 +92,7 @@ pub fn eval(robot_path: &Path, states_path: &Path) -> Result<String, String> {
         let qdd = read_vector(state, "qdd", index, dof)?;
         let mass = solver.mass_matrix(&q).map_err(mismatch)?;
         let rows: Vec<&[f64]> = mass.chunks(dof).collect();
-        results.push(json!({
+        let mut result = json!({
             "q": q,
             "qd": qd,
             "qdd": qdd,
@@ -97,10 +100,67 @@ pub fn eval(robot_path: &Path, states_path: &Path) -> Result<String, String> {
             "M": rows,
             "V": solver.coriolis(&q, &qd).map_err(mismatch)?,
             "G": solver.gravity(&q).map_err(mismatch)?,
-        }));
+        });
+        if let (Some(tool), Value::Object(fields)) = (&tool, &mut result) {
+            fields.extend(tool(&q, &qd));
+        }
+        results.push(result);
     }
     let output = json!({ "robot": robot.name, "states": results });
     serde_json::to_string_pretty(&output).map(|s| s + "\n").map_err(|e| e.to_string())
+}
+
+/// The tool fields of one `eval` state, from the generic kinematics.
+type ToolFields = Box<dyn Fn(&[f64], &[f64]) -> Map<String, Value>>;
+
+/// The generic kinematics of `robot` (`Kinematics::<N>`, its joint count
+/// dispatched to the const generic here, 1 to 12 as for `analyze`), as the
+/// fields `eval` adds per state; `None` for a robot of more joints.
+fn tool_kinematics(robot: &Robot) -> Result<Option<ToolFields>, String> {
+    macro_rules! by_dof {
+        ($($n:literal)*) => {
+            match robot.dof() {
+                $($n => {
+                    let kinematics = Kinematics::<$n>::from_robot(robot).map_err(|e| e.to_string())?;
+                    Ok(Some(Box::new(move |q, qd| tool_fields(&kinematics, q, qd))))
+                })*
+                _ => Ok(None),
+            }
+        };
+    }
+    by_dof!(1 2 3 4 5 6 7 8 9 10 11 12)
+}
+
+/// `tool_pose` (`{"rotation": rows, "translation"}`), `tool_jacobian` (6
+/// rows, `vx vy vz wx wy wz`) and `tool_bias_acceleration` (`Jd qd`) at one
+/// state, whose `q` and `qd` have `N` entries (checked by the caller).
+fn tool_fields<const N: usize>(
+    kinematics: &impl ToolKinematics<N>,
+    q: &[f64],
+    qd: &[f64],
+) -> Map<String, Value> {
+    let q = SVector::<f64, N>::from_iterator(q.iter().copied());
+    let qd = SVector::<f64, N>::from_iterator(qd.iter().copied());
+    let pose = kinematics.tool_pose(&q);
+    let mut fields = Map::new();
+    fields.insert(
+        "tool_pose".into(),
+        json!({
+            "rotation": rows(&pose.rotation.to_rotation_matrix().into_inner()),
+            "translation": pose.translation.vector.as_slice(),
+        }),
+    );
+    fields.insert("tool_jacobian".into(), json!(rows(&kinematics.tool_jacobian(&q))));
+    fields.insert(
+        "tool_bias_acceleration".into(),
+        json!(kinematics.tool_bias_acceleration(&q, &qd).as_slice()),
+    );
+    fields
+}
+
+/// A matrix as a list of its rows.
+fn rows<const R: usize, const C: usize>(matrix: &SMatrix<f64, R, C>) -> Vec<Vec<f64>> {
+    matrix.row_iter().map(|row| row.iter().copied().collect()).collect()
 }
 
 /// `robodyn generate`.
