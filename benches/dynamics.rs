@@ -1,5 +1,6 @@
 //! Wall-clock benchmarks (criterion): the code `#[robot_dynamics]` generates
-//! against the generic run-time solver `NewtonEuler::<N>`, on the same robot
+//! against the generic run-time solver `NewtonEuler::<N>` (dynamics) and the
+//! generic `Kinematics::<N>` (tool pose and Jacobian), on the same robot
 //! file, the same pool of 16,384 random states and in the same run.
 //!
 //! ```text
@@ -17,35 +18,39 @@ mod common;
 
 use common::{states, Chain12, PandaMdh, Puma560, SeedArm, State, POOL};
 use criterion::{Bencher, BenchmarkId, Criterion};
+use robodyn::kinematics::{Kinematics, ToolKinematics};
 use robodyn::{Dynamics, NewtonEuler};
 use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::{Duration, Instant, SystemTime};
 
 /// The benchmarked functions, in table order.
-const FUNCTIONS: [&str; 4] = ["inverse_dynamics", "mass_matrix", "coriolis", "gravity"];
+const FUNCTIONS: [&str; 6] =
+    ["inverse_dynamics", "mass_matrix", "coriolis", "gravity", "tool_pose", "tool_jacobian"];
 
 /// One robot's benchmarks: each function, generated then generic, under
 /// criterion; then, when `paired` is given, their paired ratio (see
 /// [`Paired`]).
-fn bench_robot<const N: usize, G: Dynamics<N>>(
+fn bench_robot<const N: usize, G: Dynamics<N> + ToolKinematics<N>>(
     c: &mut Criterion,
     name: &str,
     generated: &G,
     generic: &NewtonEuler<N>,
+    kinematics: &Kinematics<N>,
     pool: &[State<N>; POOL],
     mut paired: Option<&mut Paired>,
 ) {
     let mut group = c.benchmark_group(name);
-    // `$call` on each side, with `$d` the generated code, then the solver.
+    // `$call` on each side, with `$d` the generated code, then `$generic`
+    // (the solver or the generic kinematics).
     macro_rules! function {
-        ($function:literal, |$d:ident, $s:ident| $call:expr) => {{
+        ($function:literal, $generic:ident, |$d:ident, $s:ident| $call:expr) => {{
             let on_generated = |$s: &State<N>| {
                 let $d = generated;
                 $call
             };
             let on_generic = |$s: &State<N>| {
-                let $d = generic;
+                let $d = $generic;
                 $call
             };
             group.bench_function(BenchmarkId::new($function, "generated"), |b| {
@@ -59,14 +64,16 @@ fn bench_robot<const N: usize, G: Dynamics<N>>(
             }
         }};
     }
-    function!("inverse_dynamics", |d, s| d.inverse_dynamics(
+    function!("inverse_dynamics", generic, |d, s| d.inverse_dynamics(
         black_box(&s.q),
         black_box(&s.qd),
         black_box(&s.qdd)
     ));
-    function!("mass_matrix", |d, s| d.mass_matrix(black_box(&s.q)));
-    function!("coriolis", |d, s| d.coriolis(black_box(&s.q), black_box(&s.qd)));
-    function!("gravity", |d, s| d.gravity(black_box(&s.q)));
+    function!("mass_matrix", generic, |d, s| d.mass_matrix(black_box(&s.q)));
+    function!("coriolis", generic, |d, s| d.coriolis(black_box(&s.q), black_box(&s.qd)));
+    function!("gravity", generic, |d, s| d.gravity(black_box(&s.q)));
+    function!("tool_pose", kinematics, |k, s| k.tool_pose(black_box(&s.q)));
+    function!("tool_jacobian", kinematics, |k, s| k.tool_jacobian(black_box(&s.q)));
     group.finish();
 }
 
@@ -148,8 +155,9 @@ fn main() {
     macro_rules! robot {
         ($name:literal, $type:ident, $n:literal) => {{
             let generic = common::generic::<$n>($name);
+            let kinematics = common::kinematics::<$n>($name);
             let paired = if measuring { Some(&mut paired) } else { None };
-            bench_robot(&mut c, $name, &$type, &generic, &pool::<$n>($n), paired);
+            bench_robot(&mut c, $name, &$type, &generic, &kinematics, &pool::<$n>($n), paired);
         }};
     }
     for_each_robot!(robot);

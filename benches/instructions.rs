@@ -1,5 +1,6 @@
 //! Instruction counts (gungraun, on valgrind's callgrind): the generated code
-//! against the generic solver, each function of each benchmarked robot.
+//! against the generic solver (dynamics) and the generic kinematics (tool
+//! pose and Jacobian), each function of each benchmarked robot.
 //! Stable where wall-clock times on a shared machine are not.
 //!
 //! ```text
@@ -16,23 +17,29 @@ mod common;
 
 use common::{Chain12, PandaMdh, Puma560, SeedArm, State};
 use gungraun::{library_benchmark, library_benchmark_group, main};
+use robodyn::kinematics::{Kinematics, ToolKinematics};
 use robodyn::{Dynamics, NewtonEuler};
 use std::hint::black_box;
 
 /// Calls per benchmark.
 pub const CALLS: usize = 64;
 
-/// The generic solver and `CALLS` states, built outside the measurement and
-/// never dropped inside it.
+/// The generic solver, the generic kinematics and `CALLS` states, built
+/// outside the measurement and never dropped inside it.
 pub struct Input<const N: usize> {
     pub generic: NewtonEuler<N>,
+    pub kinematics: Kinematics<N>,
     pub states: [State<N>; CALLS],
 }
 
 pub fn input<const N: usize>(name: &str) -> &'static Input<N> {
     let states = common::states::<N>(N as u64);
     let states: [State<N>; CALLS] = std::array::from_fn(|i| states[i]);
-    Box::leak(Box::new(Input { generic: common::generic::<N>(name), states }))
+    Box::leak(Box::new(Input {
+        generic: common::generic::<N>(name),
+        kinematics: common::kinematics::<N>(name),
+        states,
+    }))
 }
 
 macro_rules! robot_benches {
@@ -108,13 +115,47 @@ macro_rules! robot_benches {
                 }
             }
 
+            #[library_benchmark]
+            #[bench::calls(setup())]
+            fn tool_pose_generated(input: &'static Input<$n>) {
+                for s in &input.states {
+                    black_box($type.tool_pose(black_box(&s.q)));
+                }
+            }
+
+            #[library_benchmark]
+            #[bench::calls(setup())]
+            fn tool_pose_generic(input: &'static Input<$n>) {
+                for s in &input.states {
+                    black_box(input.kinematics.tool_pose(black_box(&s.q)));
+                }
+            }
+
+            #[library_benchmark]
+            #[bench::calls(setup())]
+            fn tool_jacobian_generated(input: &'static Input<$n>) {
+                for s in &input.states {
+                    black_box($type.tool_jacobian(black_box(&s.q)));
+                }
+            }
+
+            #[library_benchmark]
+            #[bench::calls(setup())]
+            fn tool_jacobian_generic(input: &'static Input<$n>) {
+                for s in &input.states {
+                    black_box(input.kinematics.tool_jacobian(black_box(&s.q)));
+                }
+            }
+
             library_benchmark_group!(
                 name = $group;
                 benchmarks =
                     inverse_dynamics_generated, inverse_dynamics_generic,
                     mass_matrix_generated, mass_matrix_generic,
                     coriolis_generated, coriolis_generic,
-                    gravity_generated, gravity_generic
+                    gravity_generated, gravity_generic,
+                    tool_pose_generated, tool_pose_generic,
+                    tool_jacobian_generated, tool_jacobian_generic
             );
         }
         use $module::$group;

@@ -14,11 +14,11 @@ awk -v calls="$calls" '
                        if (!(robot in order)) { order[robot] = ++robots; names[robots] = robot } }
   END {
     printf "%-10s %-17s %12s %12s %9s\n", "robot", "function", "generated", "generic", "ratio"
-    split("inverse_dynamics mass_matrix coriolis gravity", fs, " ")
+    functions = split("inverse_dynamics mass_matrix coriolis gravity tool_pose tool_jacobian", fs, " ")
     for (r = 1; r <= robots; r++) {
       robot = names[r]
       if (robot == "trig") continue
-      for (f = 1; f <= 4; f++) {
+      for (f = 1; f <= functions; f++) {
         g = count[robot, fs[f] "_generated"]; n = count[robot, fs[f] "_generic"]
         if (g > 0) printf "%-10s %-17s %12.0f %12.0f %8.2fx\n", robot, fs[f], g, n, n / g
       }
