@@ -1,0 +1,240 @@
+//! Batches of states (criterion, and ratios from interleaved passes):
+//! `robodyn::batch` on `F64x4` and `F32x8` lanes against one state per
+//! call, generated code and the generic solver, on a pool of 16,384 random
+//! states as the other benchmarks use.
+//!
+//! ```text
+//! cargo bench --bench batch                          # default x86-64 target
+//! RUSTFLAGS="-C target-cpu=native" cargo bench --bench batch
+//! cargo bench --bench batch -- puma560               # one robot
+//! ```
+//!
+//! Each benchmark is `ROBOT/FUNCTION/VARIANT`, one pass over the whole pool.
+//! After the run a table gives ns per state (median of 60 passes) and each
+//! variant's speed-up over the generated code called once per `f64` state,
+//! from passes that alternate between the variants (so both sides of a
+//! ratio ran on the same clock: this host's cores are shared, see
+//! benches/dynamics.rs).
+
+mod common;
+
+use common::{states, PandaMdh, Puma560, POOL};
+use criterion::Criterion;
+use robodyn::batch::Batch;
+use robodyn::lanes::{F32x8, F64x4};
+use robodyn::nalgebra::{SMatrix, SVector};
+use robodyn::Dynamics;
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+/// The ways one function is run over the pool, by name; the first is the
+/// reference of the speed-ups.
+type Variants<'a> = Vec<(&'static str, Box<dyn FnMut() + 'a>)>;
+
+fn variants<'a, const N: usize, G>(
+    generated: &'a G,
+    generic: &'a robodyn::NewtonEuler<N>,
+    function: &str,
+    pool: &'a [common::State<N>],
+) -> Variants<'a>
+where
+    G: Dynamics<N, f64> + Dynamics<N, F64x4> + Dynamics<N, F32x8>,
+{
+    let q: Vec<SVector<f64, N>> = pool.iter().map(|s| s.q).collect();
+    let qd: Vec<SVector<f64, N>> = pool.iter().map(|s| s.qd).collect();
+    let qdd: Vec<SVector<f64, N>> = pool.iter().map(|s| s.qdd).collect();
+    let narrow = |v: &[SVector<f64, N>]| -> Vec<SVector<f32, N>> {
+        v.iter().map(|x| x.map(|x| x as f32)).collect()
+    };
+    let (q32, qd32, qdd32) = (narrow(&q), narrow(&qd), narrow(&qdd));
+    let mut tau = vec![SVector::<f64, N>::zeros(); POOL];
+    let mut tau32 = vec![SVector::<f32, N>::zeros(); POOL];
+    let mut m = vec![SMatrix::<f64, N, N>::zeros(); POOL];
+    let mut m32 = vec![SMatrix::<f32, N, N>::zeros(); POOL];
+    // One call per state of a function of `q` alone.
+    macro_rules! single {
+        ($robot:expr, $function:ident) => {{
+            let robot = $robot;
+            let mut out = vec![Dynamics::<N, f64>::$function(robot, &pool[0].q); POOL];
+            Box::new(move || {
+                for (s, out) in pool.iter().zip(out.iter_mut()) {
+                    *out = Dynamics::<N, f64>::$function(robot, &s.q);
+                }
+                black_box(&out);
+            }) as Box<dyn FnMut()>
+        }};
+    }
+    match function {
+        "inverse_dynamics" => vec![
+            ("generated f64, one state per call", {
+                let mut out = vec![SVector::<f64, N>::zeros(); POOL];
+                Box::new(move || {
+                    for (s, out) in pool.iter().zip(out.iter_mut()) {
+                        *out = generated.inverse_dynamics(&s.q, &s.qd, &s.qdd);
+                    }
+                    black_box(&out);
+                })
+            }),
+            ("generated F64x4", {
+                let (q, qd, qdd) = (q.clone(), qd.clone(), qdd.clone());
+                Box::new(move || {
+                    Batch::<F64x4>::inverse_dynamics(generated, &q, &qd, &qdd, &mut tau).ok();
+                    black_box(&tau);
+                })
+            }),
+            (
+                "generated F32x8",
+                Box::new(move || {
+                    Batch::<F32x8>::inverse_dynamics(generated, &q32, &qd32, &qdd32, &mut tau32)
+                        .ok();
+                    black_box(&tau32);
+                }),
+            ),
+            ("generic F64x4", {
+                let mut out = vec![SVector::<f64, N>::zeros(); POOL];
+                Box::new(move || {
+                    Batch::<F64x4>::inverse_dynamics(generic, &q, &qd, &qdd, &mut out).ok();
+                    black_box(&out);
+                })
+            }),
+            ("generic f64, one state per call", {
+                let mut out = vec![SVector::<f64, N>::zeros(); POOL];
+                Box::new(move || {
+                    for (s, out) in pool.iter().zip(out.iter_mut()) {
+                        *out = generic.inverse_dynamics(&s.q, &s.qd, &s.qdd);
+                    }
+                    black_box(&out);
+                })
+            }),
+        ],
+        "mass_matrix" => vec![
+            ("generated f64, one state per call", single!(generated, mass_matrix)),
+            ("generated F64x4", {
+                let q = q.clone();
+                Box::new(move || {
+                    Batch::<F64x4>::mass_matrix(generated, &q, &mut m).ok();
+                    black_box(&m);
+                })
+            }),
+            (
+                "generated F32x8",
+                Box::new(move || {
+                    Batch::<F32x8>::mass_matrix(generated, &q32, &mut m32).ok();
+                    black_box(&m32);
+                }),
+            ),
+            ("generic F64x4", {
+                let mut out = vec![SMatrix::<f64, N, N>::zeros(); POOL];
+                Box::new(move || {
+                    Batch::<F64x4>::mass_matrix(generic, &q, &mut out).ok();
+                    black_box(&out);
+                })
+            }),
+            ("generic f64, one state per call", single!(generic, mass_matrix)),
+        ],
+        _ => vec![
+            ("generated f64, one state per call", single!(generated, gravity)),
+            ("generated F64x4", {
+                let q = q.clone();
+                Box::new(move || {
+                    Batch::<F64x4>::gravity(generated, &q, &mut tau).ok();
+                    black_box(&tau);
+                })
+            }),
+            (
+                "generated F32x8",
+                Box::new(move || {
+                    Batch::<F32x8>::gravity(generated, &q32, &mut tau32).ok();
+                    black_box(&tau32);
+                }),
+            ),
+            ("generic F64x4", {
+                let mut out = vec![SVector::<f64, N>::zeros(); POOL];
+                Box::new(move || {
+                    Batch::<F64x4>::gravity(generic, &q, &mut out).ok();
+                    black_box(&out);
+                })
+            }),
+            ("generic f64, one state per call", single!(generic, gravity)),
+        ],
+    }
+}
+
+/// Alternating passes of every variant: per variant, the median ns per
+/// state and the median over rounds of the first variant's time over its.
+fn interleaved(variants: &mut Variants<'_>) -> Vec<(f64, f64)> {
+    const ROUNDS: usize = 60;
+    let mut times = vec![Vec::with_capacity(ROUNDS); variants.len()];
+    for _ in 0..ROUNDS {
+        for ((_, run), times) in variants.iter_mut().zip(times.iter_mut()) {
+            let began = Instant::now();
+            run();
+            times.push(began.elapsed().as_secs_f64() * 1e9 / POOL as f64);
+        }
+    }
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let reference = times[0].clone();
+    times
+        .into_iter()
+        .map(|t| {
+            let ratios = reference.iter().zip(&t).map(|(r, t)| r / t).collect();
+            (median(t), median(ratios))
+        })
+        .collect()
+}
+
+fn bench_robot<const N: usize, G>(
+    c: &mut Criterion,
+    name: &str,
+    generated: &G,
+    rows: &mut Vec<String>,
+) where
+    G: Dynamics<N, f64> + Dynamics<N, F64x4> + Dynamics<N, F32x8>,
+{
+    let generic = common::generic::<N>(name);
+    let pool = states::<N>(0x0ba7_c4e5);
+    for function in ["inverse_dynamics", "mass_matrix", "gravity"] {
+        let mut variants = variants(generated, &generic, function, &pool);
+        let mut group = c.benchmark_group(format!("{name}/{function}"));
+        group.throughput(criterion::Throughput::Elements(POOL as u64));
+        for (label, run) in variants.iter_mut() {
+            group.bench_function(*label, |b| b.iter(&mut *run));
+        }
+        group.finish();
+        // `cargo test --benches` runs each benchmark once and measures nothing.
+        if std::env::args().any(|a| a == "--bench") {
+            let labels: Vec<&str> = variants.iter().map(|(label, _)| *label).collect();
+            for (label, (ns, speedup)) in labels.iter().zip(interleaved(&mut variants)) {
+                rows.push(format!("| {name} | {function} | {label} | {ns:.1} | {speedup:.2}x |"));
+            }
+        }
+    }
+}
+
+fn main() {
+    let mut c = Criterion::default()
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_millis(1500))
+        .sample_size(20)
+        .configure_from_args();
+    let filter: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with('-')).collect();
+    let wanted = |name: &str| filter.is_empty() || filter.iter().any(|f| name.contains(f.as_str()));
+    let mut rows = Vec::new();
+    if wanted("puma560") {
+        bench_robot::<6, _>(&mut c, "puma560", &Puma560, &mut rows);
+    }
+    if wanted("panda_mdh") {
+        bench_robot::<7, _>(&mut c, "panda_mdh", &PandaMdh, &mut rows);
+    }
+    c.final_summary();
+    if !rows.is_empty() {
+        println!("\n| robot | function | variant | ns per state | speed-up over generated f64, one state per call (paired) |");
+        println!("|---|---|---|---|---|");
+        for row in rows {
+            println!("{row}");
+        }
+    }
+}
