@@ -1,0 +1,372 @@
+//! The closed-form branch solver: joints 1-3 (shoulder and elbow branches),
+//! joints 4-6 (wrist branches), the forward-kinematics check of each
+//! solution, and the pruned search of [`SphericalWristIk::solve_near`].
+
+use super::{square, unwrap_to, verified, wrap, NearSolution, SphericalWristIk};
+use super::{REACH_TOL, WRIST_SINGULAR};
+use crate::kinematics::error::IkError;
+use crate::kinematics::forward::WorldFrames;
+use core::f64::consts::PI;
+use nalgebra::{Matrix3, SVector, Vector3};
+use robodyn_core::frames::{rx_rz, Step};
+use robodyn_core::Transform;
+
+/// What the four arm branches of one wrist centre share (the `inverse` module docs).
+struct ArmSetup {
+    /// `atan2(py, px)` of the wrist centre in the frame of axis 1
+    azimuth: f64,
+    /// `|X|`
+    x_abs: f64,
+    /// `Y`
+    y: f64,
+    /// the wrist centre's height above the shoulder, in the arm's plane
+    z: f64,
+    /// the wrist centre is on axis 1: joint 1 is free
+    on_axis_1: bool,
+}
+
+/// An arm solution, its body steps 1-3 and the wrist rotation it leaves.
+pub(super) struct ArmPose {
+    pub(super) q: [f64; 3],
+    steps: [Step<f64>; 3],
+    /// `M = Rz(t4) Rx(a5) Rz(t5) Rx(a6) Rz(t6)`
+    pub(super) m: Matrix3<f64>,
+}
+
+/// What the two wrist branches of an arm solution share.
+pub(super) struct WristShared {
+    /// axes 4 and 6 aligned: `q4` is kept
+    singular: bool,
+    /// `|theta5|` (`theta5` at the singularity, on both branches)
+    theta5_abs: f64,
+    /// `theta4` of the two branches
+    theta4: [f64; 2],
+}
+
+/// Joints 4-5 of one wrist branch.
+#[derive(Clone, Copy)]
+pub(super) struct WristStart {
+    theta4: f64,
+    theta5: f64,
+    /// `q4`, `q5`
+    q: [f64; 2],
+}
+
+/// Joints 4-6 of one wrist branch, with the trigonometry of `theta4`, `theta5`.
+#[derive(Clone, Copy)]
+pub(super) struct Wrist {
+    /// `q4`, `q5`, `q6`
+    pub(super) q: [f64; 3],
+    /// `(cos, sin)` of `theta4`, `theta5`
+    trig: [(f64, f64); 2],
+    theta6: f64,
+}
+
+impl SphericalWristIk {
+    /// The verified solution nearest to `previous` (see
+    /// [`SphericalWristIk::solve_near`]), or `None` if no branch gives one.
+    /// Candidates are ranked by `(squared distance, branch index)`; the
+    /// partial sums of the squared distance over joints 1, 1-3 and 1-5 are
+    /// lower bounds of a branch's, so a shoulder, arm or wrist branch whose
+    /// partial sum does not beat the best so far is not solved further.
+    pub(super) fn nearest(
+        &self,
+        p: &Vector3<f64>,
+        r06: &Matrix3<f64>,
+        target: &Transform<f64>,
+        previous: &SVector<f64, 6>,
+    ) -> Option<NearSolution> {
+        let g = &self.geometry;
+        let hint = Some(previous);
+        let setup = self.arm_setup(p).ok()?;
+        let term = |i: usize, q: f64| square(unwrap_to(q, previous[i]) - previous[i]);
+        let mut best: Option<(f64, usize, NearSolution)> = None;
+        let better = |d: f64, index: usize, best: &Option<(f64, usize, NearSolution)>| match best {
+            None => true,
+            Some((bd, bi, _)) => d < *bd || (d == *bd && index < *bi),
+        };
+
+        let theta1 = self.theta1(&setup, hint);
+        let d1 = theta1.map(|t| term(0, wrap(t - g.offsets[0])));
+        let shoulders = if d1[1] < d1[0] { [1, 0] } else { [0, 1] };
+        for s in shoulders {
+            if !better(d1[s], 4 * s, &best) {
+                continue;
+            }
+            let Ok(arms) = self.elbows(&setup, s == 1, theta1[s], hint) else { continue };
+            let d3 = arms.map(|a| d1[s] + term(1, a[1]) + term(2, a[2]));
+            let elbows = if d3[1] < d3[0] { [1, 0] } else { [0, 1] };
+            for e in elbows {
+                let arm_index = 2 * s + e;
+                if !better(d3[e], 2 * arm_index, &best) {
+                    continue;
+                }
+                let arm = self.arm_pose(arms[e], r06);
+                let shared = self.wrist_shared(&arm.m);
+                let starts = [false, true].map(|w| self.wrist_start(&shared, w, hint));
+                let d5 = starts.map(|w| d3[e] + term(3, w.q[0]) + term(4, w.q[1]));
+                let wrists = if d5[1] < d5[0] { [1, 0] } else { [0, 1] };
+                for w in wrists {
+                    let index = 2 * arm_index + w;
+                    if !better(d5[w], index, &best) {
+                        continue;
+                    }
+                    let wrist = self.wrist_finish(&arm.m, &starts[w]);
+                    let distance = d5[w] + term(5, wrist.q[2]);
+                    if !better(distance, index, &best) {
+                        continue;
+                    }
+                    let (error, frames) = self.check(&arm, &wrist, target);
+                    if verified(error) {
+                        let q = SVector::<f64, 6>::from_fn(|i, _| {
+                            let qi = if i < 3 { arm.q[i] } else { wrist.q[i - 3] };
+                            unwrap_to(qi, previous[i])
+                        });
+                        best = Some((distance, index, self.near_solution(q, frames)));
+                    }
+                }
+            }
+        }
+        best.map(|(_, _, found)| found)
+    }
+
+    /// What the arm branches share for a wrist centre `p` in the frame of
+    /// axis 1; an error when it is inside the shoulder offset.
+    fn arm_setup(&self, p: &Vector3<f64>) -> Result<ArmSetup, IkError> {
+        let g = &self.geometry;
+        let y = -g.s2 * g.height;
+        let rho2 = p.x * p.x + p.y * p.y;
+        let mut x2 = rho2 - y * y;
+        if x2 < 0.0 {
+            let rho = libm::sqrt(rho2);
+            let offset = libm::fabs(g.height);
+            if offset - rho > REACH_TOL * g.scale {
+                return Err(IkError::InsideShoulderOffset { distance: rho, offset });
+            }
+            x2 = 0.0;
+        }
+        let on_axis_1 = rho2 <= square(REACH_TOL * g.scale);
+        Ok(ArmSetup {
+            azimuth: if on_axis_1 { 0.0 } else { libm::atan2(p.y, p.x) },
+            x_abs: libm::sqrt(x2),
+            y,
+            z: g.s2 * (p.z - g.d1),
+            on_axis_1,
+        })
+    }
+
+    /// `theta1` (joint 1 plus its offset) of the two shoulder branches.
+    fn theta1(&self, s: &ArmSetup, hint: Option<&SVector<f64, 6>>) -> [f64; 2] {
+        if s.on_axis_1 {
+            [hint.map_or(0.0, |h| h[0]) + self.geometry.offsets[0]; 2]
+        } else {
+            // X = -|X| on the flipped branch: one `atan2` for both.
+            let a = libm::atan2(s.y, s.x_abs);
+            [s.azimuth - a, s.azimuth - reflected(a, s.y)]
+        }
+    }
+
+    /// Joints 1-3 of the two elbow branches of a shoulder branch (`theta1`
+    /// from [`Self::theta1`]), or why it does not reach.
+    fn elbows(
+        &self,
+        s: &ArmSetup,
+        flipped: bool,
+        theta1: f64,
+        hint: Option<&SVector<f64, 6>>,
+    ) -> Result<[[f64; 3]; 2], IkError> {
+        let g = &self.geometry;
+        let x = if flipped { -s.x_abs } else { s.x_abs };
+        let px = x - g.a2;
+        let distance = libm::hypot(px, s.z);
+        let reach = libm::fabs(g.a3) + g.forearm;
+        let inner = libm::fabs(libm::fabs(g.a3) - g.forearm);
+        if distance - reach > REACH_TOL * g.scale {
+            return Err(IkError::OutOfReach { distance, reach });
+        }
+        if inner - distance > REACH_TOL * g.scale {
+            return Err(IkError::TooClose { distance, inner_reach: inner });
+        }
+        let cos_beta = ((distance * distance - g.a3 * g.a3 - g.forearm * g.forearm)
+            / (2.0 * g.a3 * g.forearm))
+            .clamp(-1.0, 1.0);
+        let sin_beta = libm::sqrt((1.0 - cos_beta * cos_beta).max(0.0));
+        // The flipped elbow has `-sin_beta`, so `-beta` and `-across`
+        // (`atan2` is odd in its first argument).
+        let beta = libm::atan2(sin_beta, cos_beta);
+        let along = g.a3 + g.forearm * cos_beta;
+        let across = g.c3 * g.forearm * sin_beta;
+        let tol = REACH_TOL * g.scale;
+        let degenerate = distance <= tol || along * along + across * across <= tol * tol;
+        let (theta2, theta2_flipped) = if degenerate {
+            let t = hint.map_or(0.0, |h| h[1]) + g.offsets[1];
+            (t, t)
+        } else {
+            let elevation = libm::atan2(s.z, px);
+            let lean = libm::atan2(across, along);
+            (elevation - lean, elevation + lean)
+        };
+        let q1 = wrap(theta1 - g.offsets[0]);
+        let q3 = |beta: f64| wrap(beta - g.phi - g.offsets[2]);
+        Ok([
+            [q1, wrap(theta2 - g.offsets[1]), q3(beta)],
+            [q1, wrap(theta2_flipped - g.offsets[1]), q3(-beta)],
+        ])
+    }
+
+    /// Joints 1-3 for a wrist centre `p` in the frame of axis 1, by
+    /// `2 shoulder + elbow`; the error of the branch closest to reaching.
+    pub(super) fn solve_arm(
+        &self,
+        p: &Vector3<f64>,
+        hint: Option<&SVector<f64, 6>>,
+    ) -> Result<[Option<[f64; 3]>; 4], IkError> {
+        let setup = self.arm_setup(p)?;
+        let theta1 = self.theta1(&setup, hint);
+        let mut out = [None; 4];
+        let mut error: Option<IkError> = None;
+        for shoulder_flipped in [false, true] {
+            let theta1 = theta1[usize::from(shoulder_flipped)];
+            match self.elbows(&setup, shoulder_flipped, theta1, hint) {
+                Ok([up, down]) => {
+                    let i = 2 * usize::from(shoulder_flipped);
+                    out[i] = Some(up);
+                    out[i + 1] = Some(down);
+                }
+                Err(e) => {
+                    let closer = error.is_none_or(|old| {
+                        e.unreachable_by().unwrap_or(f64::INFINITY)
+                            < old.unreachable_by().unwrap_or(f64::INFINITY)
+                    });
+                    if closer {
+                        error = Some(e);
+                    }
+                }
+            }
+        }
+        match error {
+            Some(e) if out.iter().all(Option::is_none) => Err(e),
+            _ => Ok(out),
+        }
+    }
+
+    /// The body steps of an arm solution and the wrist rotation `M` it
+    /// leaves for the rotation `r06` of body 6 in frame 0.
+    pub(super) fn arm_pose(&self, q: [f64; 3], r06: &Matrix3<f64>) -> ArmPose {
+        let b = &self.kin.bodies;
+        let steps = [0, 1, 2].map(|i| Step::new(&b[i], q[i]));
+        let r03 = steps[0].rotation() * steps[1].rotation() * steps[2].rotation();
+        let m = self.geometry.fixed4_transpose * r03.transpose() * r06;
+        ArmPose { q, steps, m }
+    }
+
+    /// What the wrist branches of `M` share: `M = Rz(t4) Rx(a5) Rz(t5) Rx(a6) Rz(t6)`.
+    pub(super) fn wrist_shared(&self, m: &Matrix3<f64>) -> WristShared {
+        let b = &self.kin.bodies;
+        let (c5, s5) = (b[4].cos_alpha, b[4].sin_alpha);
+        let (c6, s6) = (b[5].cos_alpha, b[5].sin_alpha);
+        let (mx, my, mz) = (m[(0, 2)], m[(1, 2)], m[(2, 2)]);
+        let m_xy = libm::hypot(mx, my);
+        let cos5 = ((c5 * c6 - mz) / (s5 * s6)).clamp(-1.0, 1.0);
+        if m_xy < WRIST_SINGULAR {
+            return WristShared {
+                singular: true,
+                theta5_abs: libm::atan2(0.0, cos5),
+                theta4: [0.0; 2],
+            };
+        }
+        let sin5_abs = m_xy / libm::fabs(s6);
+        // `Rx(a5) Rz(t5) Rx(a6) z = (ux, uy, .)`; the flipped wrist has `-sin5`,
+        // so `-theta5` and `-ux`.
+        let (ux, uy) = (s6 * sin5_abs, -c5 * s6 * cos5 - s5 * c6);
+        let azimuth = libm::atan2(my, mx);
+        let lean = libm::atan2(uy, ux);
+        WristShared {
+            singular: false,
+            theta5_abs: libm::atan2(sin5_abs, cos5),
+            theta4: [azimuth - lean, azimuth - reflected(lean, uy)],
+        }
+    }
+
+    /// Joints 4 and 5 of one wrist branch. At the singularity `q4` is kept
+    /// (the hint's, or 0).
+    pub(super) fn wrist_start(
+        &self,
+        w: &WristShared,
+        flipped: bool,
+        hint: Option<&SVector<f64, 6>>,
+    ) -> WristStart {
+        let g = &self.geometry;
+        let (theta4, theta5, q4) = if w.singular {
+            let q4 = hint.map_or(0.0, |h| h[3]);
+            (q4 + g.offsets[3], w.theta5_abs, q4)
+        } else {
+            let theta5 = if flipped { -w.theta5_abs } else { w.theta5_abs };
+            let theta4 = w.theta4[usize::from(flipped)];
+            (theta4, theta5, wrap(theta4 - g.offsets[3]))
+        };
+        WristStart { theta4, theta5, q: [q4, wrap(theta5 - g.offsets[4])] }
+    }
+
+    /// Joint 6 of a wrist branch: what `Rz(t4) Rx(a5) Rz(t5) Rx(a6)` leaves
+    /// of `M` (so `theta6` takes up the rounding of `theta4` near the
+    /// singularity).
+    pub(super) fn wrist_finish(&self, m: &Matrix3<f64>, start: &WristStart) -> Wrist {
+        let b = &self.kin.bodies;
+        let (s4, c4) = libm::sincos(start.theta4);
+        let (st5, ct5) = libm::sincos(start.theta5);
+        let (c5, s5) = (b[4].cos_alpha, b[4].sin_alpha);
+        let (c6, s6) = (b[5].cos_alpha, b[5].sin_alpha);
+        let partial = rx_rz(1.0, 0.0, c4, s4) * rx_rz(c5, s5, ct5, st5) * rx_rz(c6, s6, 1.0, 0.0);
+        // Rz(t6): the first column of `partial^T M`.
+        let first = m.column(0);
+        let cos6 = partial.column(0).dot(&first);
+        let sin6 = partial.column(1).dot(&first);
+        let theta6 = libm::atan2(sin6, cos6);
+        Wrist {
+            q: [start.q[0], start.q[1], wrap(theta6 - self.geometry.offsets[5])],
+            trig: [(c4, s4), (ct5, st5)],
+            theta6,
+        }
+    }
+
+    /// Forward kinematics of a solution from the trigonometry the solve
+    /// computed (only `theta6`'s is new): the world frames of the bodies and
+    /// of the tool, and the position error (m) and largest rotation-matrix
+    /// entry error against `target` (infinite if not finite).
+    pub(super) fn check(
+        &self,
+        arm: &ArmPose,
+        wrist: &Wrist,
+        target: &Transform<f64>,
+    ) -> ((f64, f64), WorldFrames<6>) {
+        let b = &self.kin.bodies;
+        let (s6, c6) = libm::sincos(wrist.theta6);
+        let mut bodies = [Transform::identity(); 6];
+        let mut current = self.kin.base;
+        for (i, frame) in bodies.iter_mut().enumerate() {
+            let step = match i {
+                0..=2 => arm.steps[i],
+                3 | 4 => Step::revolute(&b[i], wrist.trig[i - 3].1, wrist.trig[i - 3].0),
+                _ => Step::revolute(&b[5], s6, c6),
+            };
+            current = current.then_step(&step);
+            *frame = current;
+        }
+        let tool = current.then(&self.kin.tool);
+        let position = (tool.translation - target.translation).norm();
+        let rotation = (tool.rotation - target.rotation).amax();
+        let error = if position.is_finite() && rotation.is_finite() {
+            (position, rotation)
+        } else {
+            (f64::INFINITY, f64::INFINITY)
+        };
+        (error, WorldFrames { bodies, tool })
+    }
+}
+
+/// `atan2(y, -x)` from `a = atan2(y, x)`: `±pi - a` with the sign of `y`
+/// (signed zeros included; for `x < 0`, `y = ±0` it gives `+0` for `±0`).
+fn reflected(a: f64, y: f64) -> f64 {
+    libm::copysign(PI, y) - a
+}

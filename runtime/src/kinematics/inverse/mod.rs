@@ -1,0 +1,352 @@
+//! Closed-form inverse kinematics of 6R arms with a spherical wrist.
+//!
+//! # Structure
+//!
+//! [`SphericalWristIk::new`] checks, on the body chain (so in either D-H
+//! convention), that the arm is
+//!
+//! - six revolute joints;
+//! - axis 2 perpendicular to axis 1 (`alpha1 = ±pi/2` in a standard table),
+//!   axis 3 parallel to axis 2 (`alpha2 = 0` or `pi`), at any distances: the
+//!   joint-1 offset `a1`, shoulder offsets along axis 2 (`d2`, `d3`) and an
+//!   elbow offset (`a3`, `d4`) are all allowed;
+//! - a spherical wrist: axes 4, 5, 6 meet in one point (checked numerically at
+//!   two configurations), consecutive wrist axes at right angles.
+//!
+//! The seed arm of `shared/seed/method.md`, the PUMA 560 and most industrial
+//! 6R arms of the "anthropomorphic arm + spherical wrist" kind qualify; any
+//! other structure is an [`IkError::Unsupported`] with the reason.
+//!
+//! # Solution
+//!
+//! The wrist centre `W` depends on joints 1-3 only. With `p` the wrist
+//! centre in the frame of joint 1's axis, `h` the total offset along axis 2
+//! and `(X, Y) = (±sqrt(px² + py² - h²), -h)` the wrist centre's horizontal
+//! position after joint 1, joint 1 is `atan2(py, px) - atan2(Y, X)` (two
+//! shoulder branches), joints 2 and 3 are a planar two-link arm (upper arm
+//! `a3`, forearm from axis 3 to `W`) in the plane perpendicular to axis 2
+//! (two elbow branches), and joints 4-6 are a roll-pitch-roll decomposition
+//! of the wrist rotation (two wrist branches). Every solution is checked by
+//! forward kinematics before it is returned.
+//!
+//! At the wrist singularity (axes 4 and 6 aligned, `sin q5 ≈ 0`) only
+//! `q4 ± q6` is determined: `q4` is kept at the previous sample's value
+//! ([`SphericalWristIk::solve_near`]) or 0 ([`SphericalWristIk::solve_all`])
+//! and the rotation goes into `q6`. The joint-rate functions report the
+//! singularity instead of returning unbounded rates.
+
+mod branches;
+mod singular;
+mod structure;
+
+use super::error::IkError;
+use super::forward::{Kinematics, WorldFrames};
+use super::rates::all_finite;
+use core::f64::consts::PI;
+use nalgebra::{Isometry3, SVector, Vector3};
+use robodyn_core::Transform;
+use structure::Geometry;
+
+/// Angular structure checks (cosines and sines of twists).
+const ANGLE_TOL: f64 = 1e-9;
+/// Length checks, relative to the arm's size.
+const LENGTH_TOL: f64 = 1e-9;
+/// Clamping at the edge of the workspace, relative to the arm's size.
+const REACH_TOL: f64 = 1e-10;
+/// `|sin q5|` below which the wrist is treated as exactly singular.
+const WRIST_SINGULAR: f64 = 1e-10;
+/// Forward-kinematics check of every solution: m and rotation-matrix entries.
+pub const VERIFY_TOLERANCE: f64 = 1e-8;
+
+pub use singular::SingularityMeasures;
+
+/// One of the up to eight solutions of a pose.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Branch {
+    /// The wrist centre is on the negative side of joint 1's "forward"
+    /// direction (the arm reaches over backwards, joint 1 turned by about pi
+    /// from the other shoulder solution): `X < 0` in the module docs.
+    pub shoulder_flipped: bool,
+    /// The elbow angle (from the upper arm to the line elbow-wrist centre,
+    /// about axis 3) has a negative sine.
+    pub elbow_flipped: bool,
+    /// `sin(theta5) < 0`.
+    pub wrist_flipped: bool,
+}
+
+impl Branch {
+    /// All eight, in [`Branch::index`] order.
+    pub const ALL: [Branch; 8] = [
+        Branch::from_bits(0),
+        Branch::from_bits(1),
+        Branch::from_bits(2),
+        Branch::from_bits(3),
+        Branch::from_bits(4),
+        Branch::from_bits(5),
+        Branch::from_bits(6),
+        Branch::from_bits(7),
+    ];
+
+    const fn from_bits(i: usize) -> Branch {
+        Branch {
+            shoulder_flipped: i & 4 != 0,
+            elbow_flipped: i & 2 != 0,
+            wrist_flipped: i & 1 != 0,
+        }
+    }
+
+    /// `4 shoulder + 2 elbow + wrist`, 0..8.
+    pub fn index(&self) -> usize {
+        4 * usize::from(self.shoulder_flipped)
+            + 2 * usize::from(self.elbow_flipped)
+            + usize::from(self.wrist_flipped)
+    }
+}
+
+/// The solutions of one pose, by branch; a branch is `None` when it does not
+/// reach the pose. At singular poses several branches can hold the same
+/// configuration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkSolutions {
+    /// indexed by [`Branch::index`]; angles in `[-pi, pi]`
+    pub branches: [Option<SVector<f64, 6>>; 8],
+}
+
+impl IkSolutions {
+    /// The solution of one branch.
+    pub fn get(&self, branch: Branch) -> Option<&SVector<f64, 6>> {
+        self.branches[branch.index()].as_ref()
+    }
+
+    /// The solutions present, with their branches.
+    pub fn iter(&self) -> impl Iterator<Item = (Branch, &SVector<f64, 6>)> + '_ {
+        Branch::ALL
+            .iter()
+            .zip(self.branches.iter())
+            .filter_map(|(b, q)| q.as_ref().map(|q| (*b, q)))
+    }
+
+    /// Number of solutions present.
+    pub fn len(&self) -> usize {
+        self.branches.iter().filter(|q| q.is_some()).count()
+    }
+
+    /// No solution at all (never returned by [`SphericalWristIk::solve_all`],
+    /// which reports an error instead).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// Closed-form inverse kinematics of a 6R arm with a spherical wrist.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SphericalWristIk {
+    kin: Kinematics<6>,
+    geometry: Geometry,
+    tolerance: f64,
+    /// frame 0 in the world, inverted
+    base_inverse: Transform<f64>,
+    /// the tool on body 6, inverted
+    tool_inverse: Transform<f64>,
+}
+
+/// A solution of [`SphericalWristIk::solve_near`] with the world frames
+/// its check by forward kinematics computed (for the path sampler, which
+/// needs them for the Jacobian).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct NearSolution {
+    /// the joint values, each unwrapped to within pi of the previous sample's
+    pub(crate) q: SVector<f64, 6>,
+    /// body frames 1-6 and the tool in the world
+    pub(crate) frames: WorldFrames<6>,
+    /// the wrist centre in the world, where axes 4, 5 and 6 meet
+    pub(crate) wrist_centre: Vector3<f64>,
+}
+
+impl SphericalWristIk {
+    /// The tolerance of the singularity checks of the joint-rate functions
+    /// and of [`SphericalWristIk::singularity`]: `|sin q5|`, `|sin elbow|`
+    /// and the shoulder distance over the reach below it are singular. Also
+    /// sets the Jacobian's (see [`Kinematics::with_singularity_tolerance`]).
+    pub fn with_singularity_tolerance(mut self, tolerance: f64) -> Self {
+        self.tolerance = tolerance;
+        self.kin.singularity_tolerance = tolerance;
+        self
+    }
+
+    /// The kinematics this solves.
+    pub fn kinematics(&self) -> &Kinematics<6> {
+        &self.kin
+    }
+
+    /// Upper arm plus forearm: the largest shoulder to wrist-centre distance, m.
+    pub fn reach(&self) -> f64 {
+        libm::fabs(self.geometry.a3) + self.geometry.forearm
+    }
+
+    /// The wrist centre of a tool pose, both in the world frame: where axes
+    /// 4, 5 and 6 meet when the tool is at `pose`.
+    pub fn wrist_centre(&self, pose: &Isometry3<f64>) -> Vector3<f64> {
+        Transform::from_isometry(pose).then(&self.tool_inverse).apply(&self.geometry.wrist_in_6)
+    }
+
+    /// All solutions of a tool pose (world frame), angles in `[-pi, pi]`,
+    /// each checked by forward kinematics. At the wrist singularity `q4` is 0.
+    /// An error when the pose is out of reach (the smallest excess over the
+    /// branches) or not finite.
+    pub fn solve_all(&self, pose: &Isometry3<f64>) -> Result<IkSolutions, IkError> {
+        self.solve(&Transform::from_isometry(pose), None)
+    }
+
+    /// The solution that continues `previous` (the last sample of a path):
+    /// the branch nearest to it, every angle unwrapped to within pi of its
+    /// previous value, so a smooth path gives a smooth joint path (no branch
+    /// swap at `sin q5 = 0`, no 2 pi jumps). At the wrist singularity `q4`
+    /// keeps its previous value and `q6` takes the rotation.
+    ///
+    /// When the previous branch no longer reaches the pose while another
+    /// does, the nearest other branch is returned: compare with `previous` if
+    /// a large step matters. Joint limits are not checked.
+    ///
+    /// The result is that of solving every branch ([`SphericalWristIk::solve_all`],
+    /// with `q4` kept at the singularity) and taking the verified solution
+    /// nearest to `previous` (the first in [`Branch::index`] order on a tie),
+    /// but the branches are solved nearest first, joint by joint, and a
+    /// branch is dropped as soon as its first joints alone are farther from
+    /// `previous` than a verified solution: along a path that is one arm
+    /// branch, both wrist branches up to `q5` and one forward kinematics per
+    /// sample. Errors (out of reach by how much, not verified) are those of
+    /// the full search.
+    pub fn solve_near(
+        &self,
+        pose: &Isometry3<f64>,
+        previous: &SVector<f64, 6>,
+    ) -> Result<SVector<f64, 6>, IkError> {
+        self.solve_near_frame(&Transform::from_isometry(pose), previous).map(|s| s.q)
+    }
+
+    /// [`SphericalWristIk::solve_near`] for a tool pose as a frame, with the
+    /// world frames of the solution.
+    pub(crate) fn solve_near_frame(
+        &self,
+        target: &Transform<f64>,
+        previous: &SVector<f64, 6>,
+    ) -> Result<NearSolution, IkError> {
+        if !all_finite(previous.iter()) || !target.is_finite() {
+            return Err(IkError::NonFinite);
+        }
+        let t06 = self.base_to_wrist(target);
+        let g = &self.geometry;
+        let p = g.first_inverse.apply(&t06.apply(&g.wrist_in_6));
+        if let Some(found) = self.nearest(&p, &t06.rotation, target, previous) {
+            return Ok(found);
+        }
+        // No branch verified (or none reaches): the full search, for its
+        // error. (It finds what the pruned search found, so an `Ok` here is
+        // only a safety net.)
+        let solutions = self.solve(target, Some(previous))?;
+        let mut best: Option<(f64, SVector<f64, 6>)> = None;
+        for (_, q) in solutions.iter() {
+            let mut unwrapped = *q;
+            for (u, p) in unwrapped.iter_mut().zip(previous.iter()) {
+                *u = unwrap_to(*u, *p);
+            }
+            let distance = distance_squared(&unwrapped, previous);
+            if best.is_none_or(|(d, _)| distance < d) {
+                best = Some((distance, unwrapped));
+            }
+        }
+        let (_, q) = best.ok_or(IkError::NotVerified {
+            position_error: f64::INFINITY,
+            rotation_error: f64::INFINITY,
+        })?;
+        Ok(self.near_solution(q, self.kin.world_frames(&q)))
+    }
+
+    fn near_solution(&self, q: SVector<f64, 6>, frames: WorldFrames<6>) -> NearSolution {
+        let wrist_centre = frames.bodies[5].apply(&self.geometry.wrist_in_6);
+        NearSolution { q, frames, wrist_centre }
+    }
+
+    /// Body frame 6 in frame 0 for a tool pose in the world.
+    fn base_to_wrist(&self, target: &Transform<f64>) -> Transform<f64> {
+        self.base_inverse.then(target).then(&self.tool_inverse)
+    }
+
+    /// Every branch, each verified.
+    fn solve(
+        &self,
+        target: &Transform<f64>,
+        hint: Option<&SVector<f64, 6>>,
+    ) -> Result<IkSolutions, IkError> {
+        if !target.is_finite() {
+            return Err(IkError::NonFinite);
+        }
+        let g = &self.geometry;
+        let t06 = self.base_to_wrist(target);
+        let p = g.first_inverse.apply(&t06.apply(&g.wrist_in_6));
+        let arms = self.solve_arm(&p, hint)?;
+
+        let mut out = IkSolutions { branches: [None; 8] };
+        let mut best_error = (f64::INFINITY, f64::INFINITY);
+        for (arm_index, arm) in arms.iter().enumerate() {
+            let Some(arm) = arm else { continue };
+            let arm = self.arm_pose(*arm, &t06.rotation);
+            let shared = self.wrist_shared(&arm.m);
+            for wrist_flipped in [false, true] {
+                let start = self.wrist_start(&shared, wrist_flipped, hint);
+                let wrist = self.wrist_finish(&arm.m, &start);
+                let (error, _) = self.check(&arm, &wrist, target);
+                if verified(error) {
+                    let [q1, q2, q3] = arm.q;
+                    let [q4, q5, q6] = wrist.q;
+                    out.branches[2 * arm_index + usize::from(wrist_flipped)] =
+                        Some(SVector::<f64, 6>::new(q1, q2, q3, q4, q5, q6));
+                } else if error.0.max(error.1) < best_error.0.max(best_error.1) {
+                    best_error = error;
+                }
+            }
+        }
+        if out.is_empty() {
+            return Err(IkError::NotVerified {
+                position_error: best_error.0,
+                rotation_error: best_error.1,
+            });
+        }
+        Ok(out)
+    }
+}
+
+/// Both errors within [`VERIFY_TOLERANCE`].
+fn verified((position, rotation): (f64, f64)) -> bool {
+    position <= VERIFY_TOLERANCE && rotation <= VERIFY_TOLERANCE
+}
+
+/// `|a - b|²`, summed joint by joint in order (so that the partial sums
+/// [`SphericalWristIk::solve_near`] prunes with are lower bounds of it).
+fn distance_squared(a: &SVector<f64, 6>, b: &SVector<f64, 6>) -> f64 {
+    a.iter().zip(b.iter()).fold(0.0, |d, (x, y)| d + square(x - y))
+}
+
+fn square(x: f64) -> f64 {
+    x * x
+}
+
+/// To `[-pi, pi]`.
+pub(crate) fn wrap(x: f64) -> f64 {
+    // Below pi `round` gives 0 (`x / 2 pi < 0.5`): no call, the same result.
+    if libm::fabs(x) < PI {
+        x
+    } else {
+        x - 2.0 * PI * libm::round(x / (2.0 * PI))
+    }
+}
+
+/// `x + 2 pi k` nearest to `reference`.
+pub(crate) fn unwrap_to(x: f64, reference: f64) -> f64 {
+    if libm::fabs(reference - x) < PI {
+        x
+    } else {
+        x + 2.0 * PI * libm::round((reference - x) / (2.0 * PI))
+    }
+}
