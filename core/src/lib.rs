@@ -21,6 +21,13 @@
 #![no_std]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+// No panics in library code: an index, `unwrap`, `expect` or `panic!` is
+// rewritten so that it cannot fail, or allowed locally with the reason it
+// cannot. Tests and benchmarks may still use them.
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::indexing_slicing)
+)]
 
 #[cfg(feature = "alloc")]
 extern crate alloc;
@@ -44,6 +51,8 @@ pub mod trig;
 pub mod trig_f32;
 
 #[cfg(feature = "yaml")]
+// loader: lints applied in a follow-up.
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::indexing_slicing)]
 pub mod loader;
 
 pub use body::{BodyModel, JointMotion};
