@@ -85,7 +85,7 @@ pub fn emit_body(
     let nodes = graph.nodes();
     // `uses` is adjusted below for the angles a `sin_cos_n` call reads.
     let Usage { reachable, mut uses, .. } = Usage::of(graph, outputs);
-    let is_reachable = |id: NodeId| reachable[id as usize];
+    let is_reachable = |id: NodeId| reachable.get(id as usize).copied().unwrap_or(false);
     let mut writer = Writer {
         graph,
         runtime,
@@ -100,7 +100,9 @@ pub fn emit_body(
     let mut bound: Vec<Option<&str>> = vec![None; nodes.len()];
     if let Outputs::Bound(names) = binding {
         for (&out, name) in outputs.iter().zip(names).rev() {
-            bound[out as usize] = Some(name);
+            if let Some(slot) = bound.get_mut(out as usize) {
+                *slot = Some(name);
+            }
         }
     }
     let used = |node: Node| graph.find(node).is_some_and(is_reachable);
@@ -119,8 +121,8 @@ pub fn emit_body(
     // `q_i + offset`), one `sin_cos_n` call at the top computes them all:
     // its lanes share SIMD registers (`Real::sin_cos_n`).
     let mut angles: Vec<NodeId> = Vec::new();
-    for (id, node) in nodes.iter().enumerate() {
-        if let (true, Node::Sin(arg) | Node::Cos(arg)) = (reachable[id], *node) {
+    for (node, &reachable) in nodes.iter().zip(&reachable) {
+        if let (true, Node::Sin(arg) | Node::Cos(arg)) = (reachable, *node) {
             if !angles.contains(&arg) {
                 angles.push(arg);
             }
@@ -132,7 +134,9 @@ pub fn emit_body(
             let (sine, cosine) = trig_binding(arg);
             // The argument is written inside the call; its sine and cosine no
             // longer use it, so it is not bound to a name for them.
-            uses[arg as usize] -= u32::from(used(Node::Sin(arg))) + u32::from(used(Node::Cos(arg)));
+            if let Some(uses) = uses.get_mut(arg as usize) {
+                *uses -= u32::from(used(Node::Sin(arg))) + u32::from(used(Node::Cos(arg)));
+            }
             sines.push(sine);
             cosines.push(cosine);
             arguments.push(writer.expression(arg, Precedence::Sum).0);
@@ -152,11 +156,12 @@ pub fn emit_body(
         angles_written.extend(angles);
     }
 
-    for id in 0..nodes.len() {
-        if !reachable[id] {
+    let entries = nodes.iter().zip(&reachable).zip(&uses).zip(&bound).enumerate();
+    for (id, (((&node, &reachable), &uses), &bound)) in entries {
+        if !reachable {
             continue;
         }
-        match nodes[id] {
+        match node {
             Node::Constant(_) | Node::Variable(..) => {}
             Node::Sin(arg) | Node::Cos(arg) => {
                 if angles_written.insert(arg) {
@@ -172,9 +177,9 @@ pub fn emit_body(
                 }
             }
             Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(_) | Node::Sign(_) => {
-                let name = match bound[id] {
+                let name = match bound {
                     Some(name) => name.to_string(),
-                    None if uses[id] > 1 => {
+                    None if uses > 1 => {
                         temporaries += 1;
                         format!("x{}", temporaries - 1)
                     }
@@ -182,7 +187,7 @@ pub fn emit_body(
                 };
                 let value = writer.expression(id as NodeId, Precedence::Sum).0;
                 let _ = writeln!(statements, "let {name} = {value};");
-                writer.names[id] = Some(name);
+                writer.name(id as NodeId, name);
             }
         }
     }
@@ -246,10 +251,17 @@ struct Writer<'a> {
 }
 
 impl Writer<'_> {
+    /// Binds node `id` (a node of the graph, so in range) to `name`.
+    fn name(&mut self, id: NodeId, name: String) {
+        if let Some(slot) = self.names.get_mut(id as usize) {
+            *slot = Some(name);
+        }
+    }
+
     /// The expression of `id` (inline unless named), parenthesised for a
     /// context that needs at least precedence `context`.
     fn expression(&mut self, id: NodeId, context: Precedence) -> (String, Precedence) {
-        let (text, precedence) = if let Some(name) = &self.names[id as usize] {
+        let (text, precedence) = if let Some(Some(name)) = self.names.get(id as usize) {
             (name.clone(), Precedence::Atom)
         } else {
             match self.graph.node(id) {

@@ -84,9 +84,11 @@ impl Graph {
         &self.nodes
     }
 
-    /// The node behind an id.
+    /// The node behind an id. Ids come from this graph; one that does not
+    /// (from another graph) reads as a NaN constant, which shows in every
+    /// value computed from it.
     pub fn node(&self, id: NodeId) -> Node {
-        self.nodes[id as usize]
+        self.nodes.get(id as usize).copied().unwrap_or(Node::Constant(f64::NAN.to_bits()))
     }
 
     /// The id of `node`, if the graph has it.
@@ -106,6 +108,9 @@ impl Graph {
         if let Some(&id) = self.lookup.get(&node) {
             return id;
         }
+        // The `Sym` operators have no error path, and 2^32 nodes would take
+        // over 100 GiB: no trace gets near it.
+        #[allow(clippy::expect_used)]
         let id = NodeId::try_from(self.nodes.len()).expect("expression graph over 2^32 nodes");
         self.nodes.push(node);
         self.lookup.insert(node, id);
@@ -395,10 +400,12 @@ impl Graph {
 
     /// Evaluates the nodes `outputs` with the given inputs.
     pub fn evaluate(&self, outputs: &[NodeId], input: impl Fn(Input, usize) -> f64) -> Vec<f64> {
-        let mut values = vec![0.0; self.nodes.len()];
-        for (id, node) in self.nodes.iter().enumerate() {
-            let v = |n: NodeId| values[n as usize];
-            values[id] = match *node {
+        // In id order: a node's operands are computed before it (an id not
+        // in the graph reads as NaN).
+        let mut values: Vec<f64> = Vec::with_capacity(self.nodes.len());
+        for node in &self.nodes {
+            let v = |n: NodeId| values.get(n as usize).copied().unwrap_or(f64::NAN);
+            let value = match *node {
                 Node::Constant(bits) => f64::from_bits(bits),
                 Node::Variable(which, index) => input(which, index),
                 Node::Add(a, b) => v(a) + v(b),
@@ -409,8 +416,9 @@ impl Graph {
                 Node::Cos(a) => v(a).cos(),
                 Node::Sign(a) => sign(v(a)),
             };
+            values.push(value);
         }
-        outputs.iter().map(|&id| values[id as usize]).collect()
+        outputs.iter().map(|&id| values.get(id as usize).copied().unwrap_or(f64::NAN)).collect()
     }
 }
 

@@ -27,6 +27,13 @@
 //! The proc-macro `#[robot_dynamics]` (crate `robodyn-macros`) and the
 //! `robodyn generate` command are thin layers over [`GeneratedRobot`] and
 //! [`generate`]; a build script can call [`generate`] directly.
+// No panics in library code: an index, `unwrap`, `expect` or `panic!` is
+// rewritten so that it cannot fail, or allowed locally with the reason it
+// cannot. Tests and benchmarks may still use them.
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::indexing_slicing)
+)]
 
 pub mod emit;
 pub mod expr;
@@ -240,35 +247,38 @@ fn emit_function(spec: &FunctionSpec, traced: &Traced, context: &Context<'_>) ->
             (body, context.vector_type(entry, len.size(n)), result)
         }
         Shape::Symmetric => {
-            // Upper triangle, row by row; `upper[i * n + j]` indexes it for `i <= j`.
+            // The upper triangle of the row-major trace, row by row: row `i`
+            // starts at `i n - i (i - 1) / 2`.
+            let upper = |i: usize, j: usize| i * (2 * n + 1 - i) / 2 + (j - i);
             let mut entries = Vec::new();
             let mut names = Vec::new();
-            let mut upper = vec![0; n * n];
-            for i in 0..n {
-                for j in i..n {
-                    upper[i * n + j] = entries.len();
-                    entries.push(outputs[i * n + j]);
+            // `max(1)`: `chunks` takes no 0, and with no joint there is no entry.
+            for (i, row) in outputs.chunks(n.max(1)).enumerate() {
+                for (j, &node) in row.iter().enumerate().skip(i) {
+                    entries.push(node);
                     names.push(format!("m{i}_{j}"));
                 }
             }
             let body = emit_body(graph, &entries, Outputs::Bound(&names), runtime, number);
-            let result =
-                matrix_literal(runtime, n, n, |i, j| &body.outputs[upper[i.min(j) * n + i.max(j)]]);
+            let result = matrix_literal(runtime, n, n, |i, j| {
+                output_entry(&body, upper(i.min(j), i.max(j)))
+            });
             (body, context.matrix_type(entry, n, n), result)
         }
         Shape::Matrix(rows, columns) => {
             let (rows, columns) = (rows.size(n), columns.size(n));
             let body = emit_body(graph, outputs, Outputs::Inline, runtime, number);
             let result =
-                matrix_literal(runtime, rows, columns, |i, j| &body.outputs[i * columns + j]);
+                matrix_literal(runtime, rows, columns, |i, j| output_entry(&body, i * columns + j));
             (body, context.matrix_type(entry, rows, columns), result)
         }
         Shape::Pose => {
             let body = emit_body(graph, outputs, Outputs::Inline, runtime, number);
-            let rotation = matrix_literal(runtime, 3, 3, |i, j| &body.outputs[i * 3 + j]);
+            let rotation = matrix_literal(runtime, 3, 3, |i, j| output_entry(&body, i * 3 + j));
+            let translation: Vec<&str> = (9..12).map(|k| output_entry(&body, k)).collect();
             let result = format!(
                 "{runtime}::__private::isometry({rotation}, {runtime}::__private::vector([{}]))",
-                body.outputs[9..12].join(", ")
+                translation.join(", ")
             );
             (body, format!("{runtime}::__private::Isometry3<f64>"), result)
         }
@@ -297,6 +307,16 @@ fn emit_function(spec: &FunctionSpec, traced: &Traced, context: &Context<'_>) ->
         statements = body.statements,
     );
     GeneratedFunction { name: spec.name, trait_: spec.trait_, code, counts }
+}
+
+/// Output entry `index` of a body, row-major. Each row's trace has exactly
+/// the entries of its shape, so the entry is there; were it not (a bug in
+/// the generator), the code would not compile, and say why.
+fn output_entry(body: &EmittedBody, index: usize) -> &str {
+    body.outputs.get(index).map_or(
+        "compile_error!(\"robodyn-codegen: a traced output is missing (a bug in the generator)\")",
+        String::as_str,
+    )
 }
 
 /// `RUNTIME::__private::matrix([[column 0], ...])` with `entry(i, j)` at

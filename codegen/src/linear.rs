@@ -104,51 +104,61 @@ impl Rebuild<'_> {
     fn run(old: &Graph, outputs: &[NodeId]) -> (Graph, Vec<NodeId>) {
         let usage = Usage::of(old, outputs);
         let n = old.nodes().len();
-        let inlined: Vec<bool> = (0..n)
-            .map(|id| {
-                let user = usage.user[id];
-                usage.reachable[id]
-                    && usage.uses[id] == 1
+        let inlined: Vec<bool> = old
+            .nodes()
+            .iter()
+            .enumerate()
+            .map(|(id, node)| {
+                let id = id as NodeId;
+                let user = usage.user_of(id);
+                usage.is_reachable(id)
+                    && usage.use_count(id) == 1
                     && user != NO_USER
                     && is_linear(old, user)
-                    && matches!(
-                        old.node(id as NodeId),
-                        Node::Add(..) | Node::Sub(..) | Node::Neg(_) | Node::Mul(..)
-                    )
+                    && matches!(node, Node::Add(..) | Node::Sub(..) | Node::Neg(_) | Node::Mul(..))
             })
             .collect();
         let mut rebuild = Rebuild {
             old,
             inlined,
-            map: vec![UNSET; n],
+            map: Vec::with_capacity(n),
             new: Graph::default(),
             forms: HashMap::new(),
             exclusive: HashSet::new(),
         };
-        for id in 0..n {
-            if usage.reachable[id] && !rebuild.inlined[id] {
-                let before = rebuild.new.nodes().len();
-                let built = rebuild.build(id as NodeId);
-                rebuild.map[id] = built;
-                // The operand of a product that only a sum uses.
-                let user = usage.user[id];
-                let fresh = built as usize >= before;
-                if fresh && usage.uses[id] == 1 && user != NO_USER && rebuild.inlined[user as usize]
-                {
-                    rebuild.exclusive.insert(built);
-                } else {
-                    rebuild.exclusive.remove(&built);
-                }
+        // In id order, so that `map` holds every operand of the node built.
+        for id in (0..n).map(|id| id as NodeId) {
+            if !usage.is_reachable(id) || rebuild.is_inlined(id) {
+                rebuild.map.push(UNSET);
+                continue;
+            }
+            let before = rebuild.new.nodes().len();
+            let built = rebuild.build(id);
+            rebuild.map.push(built);
+            // The operand of a product that only a sum uses.
+            let user = usage.user_of(id);
+            let fresh = built as usize >= before;
+            if fresh && usage.use_count(id) == 1 && user != NO_USER && rebuild.is_inlined(user) {
+                rebuild.exclusive.insert(built);
+            } else {
+                rebuild.exclusive.remove(&built);
             }
         }
-        let outputs = outputs.iter().map(|&out| rebuild.map[out as usize]).collect();
+        let outputs = outputs.iter().map(|&out| rebuild.get(out)).collect();
         (rebuild.new, outputs)
     }
 
+    /// The new node of an old one built before ([`UNSET`] for one that was
+    /// not, which is not a node of the new graph).
     fn get(&self, old: NodeId) -> NodeId {
-        let id = self.map[old as usize];
+        let id = self.map.get(old as usize).copied().unwrap_or(UNSET);
         debug_assert_ne!(id, UNSET, "operand {old} not built");
         id
+    }
+
+    /// Whether an old node is collected by its user instead of built.
+    fn is_inlined(&self, old: NodeId) -> bool {
+        self.inlined.get(old as usize).copied().unwrap_or(false)
     }
 
     fn build(&mut self, id: NodeId) -> NodeId {
@@ -191,7 +201,7 @@ impl Rebuild<'_> {
     fn operand(&mut self, id: NodeId, coefficient: f64, form: &mut Form) {
         if let Some(value) = self.old.constant_value(id) {
             form.constant += coefficient * value;
-        } else if !self.inlined[id as usize] {
+        } else if !self.is_inlined(id) {
             form.terms.push((coefficient, Term::Atom(self.get(id))));
         } else if is_linear(self.old, id) {
             self.expand(id, coefficient, form);
@@ -278,16 +288,16 @@ impl Rebuild<'_> {
                 Term::Product(..) => None,
             })
             .collect();
-        for (i, &(_, term)) in terms.iter().enumerate() {
-            let key = match scaled[i] {
-                Some((_, x)) => self.key(Term::Atom(x)),
+        for (&(_, term), scaled) in terms.iter().zip(&scaled) {
+            let key = match scaled {
+                Some((_, x)) => self.key(Term::Atom(*x)),
                 None => self.key(term),
             };
             *bases.entry(key).or_default() += 1;
         }
-        for (i, entry) in terms.iter_mut().enumerate() {
-            if let Some((k, x)) = scaled[i] {
-                if bases[&self.key(Term::Atom(x))] >= 2 {
+        for (entry, scaled) in terms.iter_mut().zip(&scaled) {
+            if let Some((k, x)) = *scaled {
+                if bases.get(&self.key(Term::Atom(x))).is_some_and(|&count| count >= 2) {
                     if let (c, Some(t)) = self.normal(entry.0 * k, Term::Atom(x)) {
                         *entry = (c, t);
                     }
@@ -300,11 +310,11 @@ impl Rebuild<'_> {
         let mut collected: Vec<(f64, Term)> = Vec::with_capacity(terms.len());
         for (coefficient, term) in terms {
             let key = self.key(term);
-            match index.get(&key) {
-                Some(&i) => {
-                    collected[i].0 += coefficient;
+            match index.get(&key).and_then(|&i| collected.get_mut(i)) {
+                Some(entry) => {
+                    entry.0 += coefficient;
                     if matches!(term, Term::Atom(_)) {
-                        collected[i].1 = term;
+                        entry.1 = term;
                     }
                 }
                 None => {
@@ -339,8 +349,7 @@ impl Rebuild<'_> {
             }
         };
         let mut i = 0;
-        while i < form.terms.len() {
-            let (k, term) = form.terms[i];
+        while let Some(&(k, term)) = form.terms.get(i) {
             let Some((sine, angle)) = square(&self.new, term) else {
                 i += 1;
                 continue;
@@ -348,12 +357,12 @@ impl Rebuild<'_> {
             let partner = form
                 .terms
                 .iter()
-                .position(|&(_, other)| square(&self.new, other) == Some((!sine, angle)));
-            let Some(j) = partner else {
+                .enumerate()
+                .find(|&(_, &(_, other))| square(&self.new, other) == Some((!sine, angle)));
+            let Some((j, &(kj, other))) = partner else {
                 i += 1;
                 continue;
             };
-            let (kj, other) = form.terms[j];
             if k == kj {
                 form.constant += k;
                 form.terms.remove(i.max(j));
@@ -479,24 +488,26 @@ impl Rebuild<'_> {
     /// `s (.. + k s X ..) + c (.. + k c X ..)` leaves `k X` for the sine and
     /// cosine of one angle.
     fn cross_cancel(&mut self, form: &mut Form) {
-        // (term index, outer factor, sum)
+        // (term index, its coefficient, outer factor, sum)
         let candidates = |this: &Self, form: &Form| {
             let mut found = Vec::new();
-            for (i, &(_, term)) in form.terms.iter().enumerate() {
+            for (i, &(k, term)) in form.terms.iter().enumerate() {
                 if let Term::Product(a, b) = term {
                     for (outer, sum) in [(a, b), (b, a)] {
                         if this.exclusive.contains(&sum) && this.forms.contains_key(&sum) {
-                            found.push((i, outer, sum));
+                            found.push((i, k, outer, sum));
                         }
                     }
                 }
             }
             found
         };
-        // The terms of `sum` that are `d * factor * X`, as (index, d, X).
+        // The terms of `sum` (a candidate's, so it has a form) that are
+        // `d * factor * X`, as (index, d, X).
         let with_factor = |this: &Self, sum: NodeId, factor: NodeId| {
             let mut found = Vec::new();
-            for (index, &(d, term)) in this.forms[&sum].terms.iter().enumerate() {
+            let terms = this.forms.get(&sum).into_iter().flat_map(|form| form.terms.iter());
+            for (index, &(d, term)) in terms.enumerate() {
                 match (term, this.factors(term)) {
                     (Term::Atom(id), _) if id == factor => found.push((index, d, None)),
                     (_, Some((a, b))) if a == factor => found.push((index, d, Some(b))),
@@ -509,12 +520,11 @@ impl Rebuild<'_> {
         let close = |x: f64, y: f64| (x - y).abs() <= 8.0 * f64::EPSILON * x.abs().max(y.abs());
         'search: loop {
             let found = candidates(self, form);
-            for &(i, f, sum_i) in &found {
-                for &(j, h, sum_j) in &found {
+            for &(i, ki, f, sum_i) in &found {
+                for &(j, kj, h, sum_j) in &found {
                     if i == j || sum_i == sum_j {
                         continue;
                     }
-                    let (ki, kj) = (form.terms[i].0, form.terms[j].0);
                     let angle = |id: NodeId| match self.new.node(id) {
                         Node::Sin(p) => Some((true, p)),
                         Node::Cos(p) => Some((false, p)),
@@ -550,14 +560,22 @@ impl Rebuild<'_> {
                     let Some((ti, tj, left)) = hit else {
                         continue;
                     };
-                    let mut form_i = self.forms[&sum_i].clone();
-                    let mut form_j = self.forms[&sum_j].clone();
+                    // Candidates' sums have forms.
+                    let (Some(form_i), Some(form_j)) =
+                        (self.forms.get(&sum_i), self.forms.get(&sum_j))
+                    else {
+                        continue;
+                    };
+                    let (mut form_i, mut form_j) = (form_i.clone(), form_j.clone());
                     form_i.terms.remove(ti);
                     form_j.terms.remove(tj);
                     let new_i = self.realize_exclusive(form_i);
                     let new_j = self.realize_exclusive(form_j);
-                    form.terms[i].1 = Term::Product(f, new_i);
-                    form.terms[j].1 = Term::Product(h, new_j);
+                    for (index, outer, sum) in [(i, f, new_i), (j, h, new_j)] {
+                        if let Some(term) = form.terms.get_mut(index) {
+                            term.1 = Term::Product(outer, sum);
+                        }
+                    }
                     match left {
                         Some((k, None)) => form.constant += k,
                         Some((k, Some(x))) => form.terms.push((k, Term::Atom(x))),

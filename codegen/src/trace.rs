@@ -108,14 +108,15 @@ pub fn trace_function(chain: &BodyChain, function: Function) -> Traced {
             Traced { graph, outputs: friction.into_iter().map(|s| s.0).collect() }
         }
         Function::ToolPose => tool_kinematics(chain, |_, _, tool| {
-            let r = &tool.rotation;
-            let rows = (0..3).flat_map(|i| (0..3).map(move |j| r[(i, j)]));
-            rows.chain(tool.translation.iter().copied()).collect()
+            // Row by row: the transpose's entries in nalgebra's column order.
+            let rows = tool.rotation.transpose();
+            rows.iter().copied().chain(tool.translation.iter().copied()).collect()
         }),
         Function::ToolJacobian => tool_kinematics(chain, |frames, _, tool| {
             let mut columns = vec![Vector6::zeros(); n];
             kinematics::jacobian(bodies, frames, &tool.translation, &mut columns);
-            (0..6).flat_map(|row| columns.iter().map(move |c| c[row])).collect()
+            let columns = &columns;
+            (0..6).flat_map(|row| columns.iter().filter_map(move |c| c.get(row).copied())).collect()
         }),
         Function::ToolBiasAcceleration => tool_kinematics(chain, |frames, q, tool| {
             let qd = variables(Input::Velocity, q.len());

@@ -30,19 +30,48 @@ impl Usage {
             user: vec![NO_USER; nodes.len()],
         };
         for &out in outputs {
-            usage.reachable[out as usize] = true;
-            usage.uses[out as usize] += 1;
+            usage.count_use(out, None);
         }
-        for id in (0..nodes.len()).rev() {
-            if !usage.reachable[id] {
+        for (id, node) in nodes.iter().enumerate().rev() {
+            let id = id as NodeId;
+            if !usage.is_reachable(id) {
                 continue;
             }
-            for operand in nodes[id].operands() {
-                usage.reachable[operand as usize] = true;
-                usage.uses[operand as usize] += 1;
-                usage.user[operand as usize] = id as NodeId;
+            for operand in node.operands() {
+                usage.count_use(operand, Some(id));
             }
         }
         usage
+    }
+
+    /// Whether an output depends on node `id` (`false` for an id not in the
+    /// graph).
+    pub fn is_reachable(&self, id: NodeId) -> bool {
+        self.reachable.get(id as usize).copied().unwrap_or(false)
+    }
+
+    /// The uses of node `id` (0 for an id not in the graph).
+    pub fn use_count(&self, id: NodeId) -> u32 {
+        self.uses.get(id as usize).copied().unwrap_or(0)
+    }
+
+    /// The last user of node `id` ([`NO_USER`] for an id not in the graph).
+    pub fn user_of(&self, id: NodeId) -> NodeId {
+        self.user.get(id as usize).copied().unwrap_or(NO_USER)
+    }
+
+    /// One use of node `id`, by the node `user` or (`None`) by an output.
+    /// Operands and outputs are nodes of the graph, so `id` is in range.
+    fn count_use(&mut self, id: NodeId, user: Option<NodeId>) {
+        let id = id as usize;
+        if let Some(reachable) = self.reachable.get_mut(id) {
+            *reachable = true;
+        }
+        if let Some(uses) = self.uses.get_mut(id) {
+            *uses += 1;
+        }
+        if let (Some(user), Some(last)) = (user, self.user.get_mut(id)) {
+            *last = user;
+        }
     }
 }
