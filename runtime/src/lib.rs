@@ -7,6 +7,13 @@
 //! specialised, allocation-free dynamics for one robot at compile time.
 #![no_std]
 #![forbid(unsafe_code)]
+// No panics in library code: an index, `unwrap`, `expect` or `panic!` is
+// rewritten so that it cannot fail, or allowed locally with the reason it
+// cannot. Tests and benchmarks may still use them.
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::indexing_slicing)
+)]
 
 #[cfg(feature = "std")]
 extern crate std;

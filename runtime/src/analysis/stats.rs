@@ -194,13 +194,21 @@ pub struct PathStatistics<const N: usize> {
     samples: usize,
     start_time: f64,
     last_time: f64,
+    joints: [JointAccumulator; N],
+}
+
+/// What [`PathStatistics`] keeps of one joint.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+struct JointAccumulator {
+    /// the statistics but the RMS torque, which [`PathStatistics::joint`] computes
+    statistics: JointStatistics,
     /// `tau` and `qd` of the previous sample
-    last_tau: [f64; N],
-    last_qd: [f64; N],
-    joints: [JointStatistics; N],
+    last_tau: f64,
+    last_qd: f64,
     /// `∫ tau² dt`
-    torque_squared: [f64; N],
-    violations: [[Option<LimitViolation>; 4]; N],
+    torque_squared: f64,
+    /// the worst violation of each bound, in [`LimitKind::ALL`] order
+    violations: [Option<LimitViolation>; 4],
 }
 
 impl<const N: usize> Default for PathStatistics<N> {
@@ -229,11 +237,7 @@ impl<const N: usize> PathStatistics<N> {
             samples: 0,
             start_time: 0.0,
             last_time: 0.0,
-            last_tau: [0.0; N],
-            last_qd: [0.0; N],
-            joints: [JointStatistics::default(); N],
-            torque_squared: [0.0; N],
-            violations: [[None; 4]; N],
+            joints: [JointAccumulator::default(); N],
         }
     }
 
@@ -253,11 +257,10 @@ impl<const N: usize> PathStatistics<N> {
         qdd: &SVector<f64, N>,
         tau: &SVector<f64, N>,
     ) -> Result<(), SampleError> {
-        let mut finite = t.is_finite();
-        for i in 0..N {
-            finite &=
-                q[i].is_finite() & qd[i].is_finite() & qdd[i].is_finite() & tau[i].is_finite();
-        }
+        let values = q.iter().zip(qd.iter()).zip(qdd.iter()).zip(tau.iter());
+        let finite = values.clone().fold(t.is_finite(), |finite, (((q, qd), qdd), tau)| {
+            finite & q.is_finite() & qd.is_finite() & qdd.is_finite() & tau.is_finite()
+        });
         if !finite {
             return Err(SampleError::NonFinite { t });
         }
@@ -266,19 +269,18 @@ impl<const N: usize> PathStatistics<N> {
         }
         let first = self.samples == 0;
         let dt = if first { 0.0 } else { t - self.last_time };
-        for i in 0..N {
-            let (qi, qdi, qddi, taui) = (q[i], qd[i], qdd[i], tau[i]);
+        let joints = self.joints.iter_mut().zip(&self.limits).zip(values).enumerate();
+        for (i, ((joint, limits), (((&qi, &qdi), &qddi), &taui))) in joints {
             let power = taui * qdi;
-            let s = &mut self.joints[i];
+            let s = &mut joint.statistics;
             if first {
                 s.min_position = qi;
                 s.max_position = qi;
             } else {
-                let previous_power = self.last_tau[i] * self.last_qd[i];
+                let previous_power = joint.last_tau * joint.last_qd;
                 s.energy += 0.5 * dt * (libm::fabs(previous_power) + libm::fabs(power));
                 s.net_work += 0.5 * dt * (previous_power + power);
-                self.torque_squared[i] +=
-                    0.5 * dt * (self.last_tau[i] * self.last_tau[i] + taui * taui);
+                joint.torque_squared += 0.5 * dt * (joint.last_tau * joint.last_tau + taui * taui);
                 s.min_position = s.min_position.min(qi);
                 s.max_position = s.max_position.max(qi);
             }
@@ -286,10 +288,10 @@ impl<const N: usize> PathStatistics<N> {
             s.max_acceleration = s.max_acceleration.max(libm::fabs(qddi));
             s.max_torque = s.max_torque.max(libm::fabs(taui));
             s.peak_power = s.peak_power.max(libm::fabs(power));
-            self.last_tau[i] = taui;
-            self.last_qd[i] = qdi;
+            joint.last_tau = taui;
+            joint.last_qd = qdi;
             if self.checks_limits {
-                self.check_limits(i, t, [qi, qdi, qddi, taui]);
+                joint.check_limits(limits, i, t, [qi, qdi, qddi, taui]);
             }
         }
         if first {
@@ -298,50 +300,6 @@ impl<const N: usize> PathStatistics<N> {
         self.last_time = t;
         self.samples += 1;
         Ok(())
-    }
-
-    fn check_limits(&mut self, joint: usize, t: f64, values: [f64; 4]) {
-        let limits = self.limits[joint];
-        let bounds = [
-            limits.position.and_then(|[lower, upper]| {
-                let q = values[0];
-                if q < lower {
-                    Some((lower, lower - q))
-                } else if q > upper {
-                    Some((upper, q - upper))
-                } else {
-                    None
-                }
-            }),
-            limits.velocity.and_then(|b| excess(values[1], b)),
-            limits.acceleration.and_then(|b| excess(values[2], b)),
-            limits.effort.and_then(|b| excess(values[3], b)),
-        ];
-        for (k, bound) in bounds.into_iter().enumerate() {
-            let Some((limit, by)) = bound else { continue };
-            let entry = &mut self.violations[joint][k];
-            match entry {
-                None => {
-                    *entry = Some(LimitViolation {
-                        joint,
-                        kind: LimitKind::ALL[k],
-                        value: values[k],
-                        limit,
-                        time: t,
-                        first_time: t,
-                        samples: 1,
-                    })
-                }
-                Some(v) => {
-                    v.samples += 1;
-                    if by > v.excess() {
-                        v.value = values[k];
-                        v.limit = limit;
-                        v.time = t;
-                    }
-                }
-            }
-        }
     }
 
     /// Number of samples accepted.
@@ -365,12 +323,13 @@ impl<const N: usize> PathStatistics<N> {
 
     /// The statistics of joint `i` (0-based), `None` out of range.
     pub fn joint(&self, i: usize) -> Option<JointStatistics> {
-        let mut s = *self.joints.get(i)?;
+        let joint = self.joints.get(i)?;
+        let mut s = joint.statistics;
         let duration = self.duration();
         s.rms_torque = if duration > 0.0 {
-            libm::sqrt((self.torque_squared[i] / duration).max(0.0))
+            libm::sqrt((joint.torque_squared / duration).max(0.0))
         } else if self.samples > 0 {
-            libm::fabs(self.last_tau[i])
+            libm::fabs(joint.last_tau)
         } else {
             0.0
         };
@@ -391,22 +350,22 @@ impl<const N: usize> PathStatistics<N> {
     /// `∫ |P_i| dt` up to the last sample, per joint, J: write it after every
     /// [`PathStatistics::push`] for a cumulative-energy time series.
     pub fn cumulative_energy(&self) -> SVector<f64, N> {
-        SVector::from_fn(|i, _| self.joints[i].energy)
+        SVector::from(self.joints.map(|joint| joint.statistics.energy))
     }
 
     /// The sum over the joints of [`PathStatistics::cumulative_energy`], J.
     pub fn total_energy(&self) -> f64 {
-        self.joints.iter().map(|s| s.energy).sum()
+        self.joints.iter().map(|joint| joint.statistics.energy).sum()
     }
 
     /// The worst violation of one bound of joint `i` (0-based), if any.
     pub fn violation(&self, joint: usize, kind: LimitKind) -> Option<LimitViolation> {
-        self.violations.get(joint).and_then(|v| v[kind.index()])
+        self.joints.get(joint).and_then(|j| j.violations.get(kind.index()).copied().flatten())
     }
 
     /// Every violated bound, joint by joint, in [`LimitKind::ALL`] order.
     pub fn violations(&self) -> impl Iterator<Item = LimitViolation> + '_ {
-        self.violations.iter().flat_map(|v| v.iter().flatten().copied())
+        self.joints.iter().flat_map(|joint| joint.violations.iter().flatten().copied())
     }
 
     /// Whether any bound was exceeded.
@@ -422,5 +381,53 @@ fn excess(x: f64, bound: f64) -> Option<(f64, f64)> {
         Some((bound, by))
     } else {
         None
+    }
+}
+
+impl JointAccumulator {
+    /// Records the bounds of `limits` that `values` (`q`, `qd`, `qdd`,
+    /// `tau` of joint `joint` at time `t`) exceed.
+    fn check_limits(&mut self, limits: &JointLimits, joint: usize, t: f64, values: [f64; 4]) {
+        let [q, qd, qdd, tau] = values;
+        let bounds = [
+            limits.position.and_then(|[lower, upper]| {
+                if q < lower {
+                    Some((lower, lower - q))
+                } else if q > upper {
+                    Some((upper, q - upper))
+                } else {
+                    None
+                }
+            }),
+            limits.velocity.and_then(|b| excess(qd, b)),
+            limits.acceleration.and_then(|b| excess(qdd, b)),
+            limits.effort.and_then(|b| excess(tau, b)),
+        ];
+        let bounds =
+            bounds.into_iter().zip(&mut self.violations).zip(LimitKind::ALL.iter().zip(values));
+        for ((bound, entry), (&kind, value)) in bounds {
+            let Some((limit, by)) = bound else { continue };
+            match entry {
+                None => {
+                    *entry = Some(LimitViolation {
+                        joint,
+                        kind,
+                        value,
+                        limit,
+                        time: t,
+                        first_time: t,
+                        samples: 1,
+                    })
+                }
+                Some(v) => {
+                    v.samples += 1;
+                    if by > v.excess() {
+                        v.value = value;
+                        v.limit = limit;
+                        v.time = t;
+                    }
+                }
+            }
+        }
     }
 }

@@ -117,10 +117,11 @@ impl WristSplit {
     /// `None` when a block is singular (a zero determinant or a non-finite
     /// one).
     pub(crate) fn new(frames: &WorldFrames<6>, wrist_centre: &Vector3<f64>) -> Option<Self> {
-        let z = frames.bodies.map(|f| f.z_axis());
-        let lever = |i: usize| z[i].cross(&(wrist_centre - frames.bodies[i].translation));
-        let arm = Matrix3::from_columns(&[lever(0), lever(1), lever(2)]);
-        let wrist = Matrix3::from_columns(&[z[3], z[4], z[5]]);
+        let [z1, z2, z3, z4, z5, z6] = frames.bodies.map(|f| f.z_axis());
+        let [p1, p2, p3, ..] = frames.bodies.map(|f| f.translation);
+        let lever = |z: &Vector3<f64>, p: Vector3<f64>| z.cross(&(wrist_centre - p));
+        let arm = Matrix3::from_columns(&[lever(&z1, p1), lever(&z2, p2), lever(&z3, p3)]);
+        let wrist = Matrix3::from_columns(&[z4, z5, z6]);
         let arm_inverse = arm.try_inverse()?;
         let wrist_inverse = wrist.try_inverse()?;
         if !(arm_inverse.iter().chain(wrist_inverse.iter()).all(|x| x.is_finite())) {
@@ -128,7 +129,7 @@ impl WristSplit {
         }
         Some(WristSplit {
             arm_inverse,
-            arm_axes: Matrix3::from_columns(&[z[0], z[1], z[2]]),
+            arm_axes: Matrix3::from_columns(&[z1, z2, z3]),
             wrist_inverse,
             r: frames.tool.translation - wrist_centre,
         })

@@ -69,14 +69,19 @@ impl<const N: usize> JointQuintic<N> {
             return Err(TrajectoryError::InvalidDuration { duration });
         }
         let mut joints = [Quintic::ZERO; N];
-        for (i, joint) in joints.iter_mut().enumerate() {
+        let starts = start.q.iter().zip(start.qd.iter()).zip(start.qdd.iter());
+        let ends = end.q.iter().zip(end.qd.iter()).zip(end.qdd.iter());
+        let boundaries = starts.zip(ends);
+        for (i, (joint, (((&q0, &qd0), &qdd0), ((&q1, &qd1), &qdd1)))) in
+            joints.iter_mut().zip(boundaries).enumerate()
+        {
             let values = [
-                ("q0", start.q[i]),
-                ("qd0", start.qd[i]),
-                ("qdd0", start.qdd[i]),
-                ("q1", end.q[i]),
-                ("qd1", end.qd[i]),
-                ("qdd1", end.qdd[i]),
+                ("q0", q0),
+                ("qd0", qd0),
+                ("qdd0", qdd0),
+                ("q1", q1),
+                ("qd1", qd1),
+                ("qdd1", qdd1),
             ];
             if let Some(&(what, value)) = values.iter().find(|(_, v)| !v.is_finite()) {
                 return Err(TrajectoryError::JointNonFinite { joint: i, what, value });
@@ -108,20 +113,13 @@ impl<const N: usize> JointQuintic<N> {
 
     /// q, q', q'', q''' at time `t` (clamped into `[0, T]`).
     pub fn sample(&self, t: f64) -> JointSample<N> {
-        let mut out = JointSample {
-            q: SVector::zeros(),
-            qd: SVector::zeros(),
-            qdd: SVector::zeros(),
-            qddd: SVector::zeros(),
-        };
-        for (i, joint) in self.joints.iter().enumerate() {
-            let x = joint.sample(t);
-            out.q[i] = x.position;
-            out.qd[i] = x.velocity;
-            out.qdd[i] = x.acceleration;
-            out.qddd[i] = x.jerk;
+        let samples = self.joints.map(|joint| joint.sample(t));
+        JointSample {
+            q: SVector::from(samples.map(|x| x.position)),
+            qd: SVector::from(samples.map(|x| x.velocity)),
+            qdd: SVector::from(samples.map(|x| x.acceleration)),
+            qddd: SVector::from(samples.map(|x| x.jerk)),
         }
-        out
     }
 
     /// q(t)

@@ -48,13 +48,14 @@ pub fn axis_angle(q: &Matrix3<f64>) -> (Unit<Vector3<f64>>, f64) {
     }
     let cos = 0.5 * two_cos;
     let b = (q + q.transpose()) * 0.5 - Matrix3::identity() * cos;
-    let mut j = 0;
-    for i in 1..3 {
-        if b[(i, i)] > b[(j, j)] {
-            j = i;
+    // The column of the largest diagonal entry, the first of equals.
+    let mut largest = (b.m11, b.column(0));
+    for (&diagonal, column) in b.diagonal().iter().zip(b.column_iter()).skip(1) {
+        if diagonal > largest.0 {
+            largest = (diagonal, column);
         }
     }
-    let col: Vector3<f64> = b.column(j).into_owned();
+    let col: Vector3<f64> = largest.1.into_owned();
     let n = col.norm();
     if !(n > 0.0 && n.is_finite()) {
         // not reachable for a rotation matrix (the largest diagonal entry of

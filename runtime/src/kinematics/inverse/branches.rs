@@ -88,40 +88,37 @@ impl SphericalWristIk {
 
         let theta1 = self.theta1(&setup, hint);
         let d1 = theta1.map(|t| term(0, wrap(t - g.offsets[0])));
-        let shoulders = if d1[1] < d1[0] { [1, 0] } else { [0, 1] };
-        for s in shoulders {
-            if !better(d1[s], 4 * s, &best) {
+        for (s, d1, theta1) in nearest_first(d1, theta1) {
+            if !better(d1, 4 * s, &best) {
                 continue;
             }
-            let Ok(arms) = self.elbows(&setup, s == 1, theta1[s], hint) else { continue };
-            let d3 = arms.map(|a| d1[s] + term(1, a[1]) + term(2, a[2]));
-            let elbows = if d3[1] < d3[0] { [1, 0] } else { [0, 1] };
-            for e in elbows {
+            let Ok(arms) = self.elbows(&setup, s == 1, theta1, hint) else { continue };
+            let d3 = arms.map(|a| d1 + term(1, a[1]) + term(2, a[2]));
+            for (e, d3, arm) in nearest_first(d3, arms) {
                 let arm_index = 2 * s + e;
-                if !better(d3[e], 2 * arm_index, &best) {
+                if !better(d3, 2 * arm_index, &best) {
                     continue;
                 }
-                let arm = self.arm_pose(arms[e], r06);
+                let arm = self.arm_pose(arm, r06);
                 let shared = self.wrist_shared(&arm.m);
                 let starts = [false, true].map(|w| self.wrist_start(&shared, w, hint));
-                let d5 = starts.map(|w| d3[e] + term(3, w.q[0]) + term(4, w.q[1]));
-                let wrists = if d5[1] < d5[0] { [1, 0] } else { [0, 1] };
-                for w in wrists {
+                let d5 = starts.map(|w| d3 + term(3, w.q[0]) + term(4, w.q[1]));
+                for (w, d5, start) in nearest_first(d5, starts) {
                     let index = 2 * arm_index + w;
-                    if !better(d5[w], index, &best) {
+                    if !better(d5, index, &best) {
                         continue;
                     }
-                    let wrist = self.wrist_finish(&arm.m, &starts[w]);
-                    let distance = d5[w] + term(5, wrist.q[2]);
+                    let wrist = self.wrist_finish(&arm.m, &start);
+                    let distance = d5 + term(5, wrist.q[2]);
                     if !better(distance, index, &best) {
                         continue;
                     }
                     let (error, frames) = self.check(&arm, &wrist, target);
                     if verified(error) {
-                        let q = SVector::<f64, 6>::from_fn(|i, _| {
-                            let qi = if i < 3 { arm.q[i] } else { wrist.q[i - 3] };
-                            unwrap_to(qi, previous[i])
-                        });
+                        let [q1, q2, q3] = arm.q;
+                        let [q4, q5, q6] = wrist.q;
+                        let q = SVector::<f64, 6>::new(q1, q2, q3, q4, q5, q6)
+                            .zip_map(previous, unwrap_to);
                         best = Some((distance, index, self.near_solution(q, frames)));
                     }
                 }
@@ -223,16 +220,12 @@ impl SphericalWristIk {
     ) -> Result<[Option<[f64; 3]>; 4], IkError> {
         let setup = self.arm_setup(p)?;
         let theta1 = self.theta1(&setup, hint);
-        let mut out = [None; 4];
+        let mut out = [[None; 2]; 2];
         let mut error: Option<IkError> = None;
-        for shoulder_flipped in [false, true] {
-            let theta1 = theta1[usize::from(shoulder_flipped)];
+        for ((shoulder_flipped, theta1), out) in [false, true].into_iter().zip(theta1).zip(&mut out)
+        {
             match self.elbows(&setup, shoulder_flipped, theta1, hint) {
-                Ok([up, down]) => {
-                    let i = 2 * usize::from(shoulder_flipped);
-                    out[i] = Some(up);
-                    out[i + 1] = Some(down);
-                }
+                Ok([up, down]) => *out = [Some(up), Some(down)],
                 Err(e) => {
                     let closer = error.is_none_or(|old| {
                         e.unreachable_by().unwrap_or(f64::INFINITY)
@@ -244,6 +237,8 @@ impl SphericalWristIk {
                 }
             }
         }
+        let [[up, down], [up_flipped, down_flipped]] = out;
+        let out = [up, down, up_flipped, down_flipped];
         match error {
             Some(e) if out.iter().all(Option::is_none) => Err(e),
             _ => Ok(out),
@@ -253,8 +248,9 @@ impl SphericalWristIk {
     /// The body steps of an arm solution and the wrist rotation `M` it
     /// leaves for the rotation `r06` of body 6 in frame 0.
     pub(super) fn arm_pose(&self, q: [f64; 3], r06: &Matrix3<f64>) -> ArmPose {
-        let b = &self.kin.bodies;
-        let steps = [0, 1, 2].map(|i| Step::new(&b[i], q[i]));
+        let [b1, b2, b3, ..] = &self.kin.bodies;
+        let [q1, q2, q3] = q;
+        let steps = [Step::new(b1, q1), Step::new(b2, q2), Step::new(b3, q3)];
         let r03 = steps[0].rotation() * steps[1].rotation() * steps[2].rotation();
         let m = self.geometry.fixed4_transpose * r03.transpose() * r06;
         ArmPose { q, steps, m }
@@ -302,7 +298,8 @@ impl SphericalWristIk {
             (q4 + g.offsets[3], w.theta5_abs, q4)
         } else {
             let theta5 = if flipped { -w.theta5_abs } else { w.theta5_abs };
-            let theta4 = w.theta4[usize::from(flipped)];
+            let [theta4, theta4_flipped] = w.theta4;
+            let theta4 = if flipped { theta4_flipped } else { theta4 };
             (theta4, theta5, wrap(theta4 - g.offsets[3]))
         };
         WristStart { theta4, theta5, q: [q4, wrap(theta5 - g.offsets[4])] }
@@ -340,17 +337,22 @@ impl SphericalWristIk {
         wrist: &Wrist,
         target: &Transform<f64>,
     ) -> ((f64, f64), WorldFrames<6>) {
-        let b = &self.kin.bodies;
+        let [.., b4, b5, b6] = &self.kin.bodies;
+        let [step1, step2, step3] = arm.steps;
+        let [(c4, s4), (c5, s5)] = wrist.trig;
         let (s6, c6) = libm::sincos(wrist.theta6);
+        let steps = [
+            step1,
+            step2,
+            step3,
+            Step::revolute(b4, s4, c4),
+            Step::revolute(b5, s5, c5),
+            Step::revolute(b6, s6, c6),
+        ];
         let mut bodies = [Transform::identity(); 6];
         let mut current = self.kin.base;
-        for (i, frame) in bodies.iter_mut().enumerate() {
-            let step = match i {
-                0..=2 => arm.steps[i],
-                3 | 4 => Step::revolute(&b[i], wrist.trig[i - 3].1, wrist.trig[i - 3].0),
-                _ => Step::revolute(&b[5], s6, c6),
-            };
-            current = current.then_step(&step);
+        for (frame, step) in bodies.iter_mut().zip(&steps) {
+            current = current.then_step(step);
             *frame = current;
         }
         let tool = current.then(&self.kin.tool);
@@ -362,6 +364,18 @@ impl SphericalWristIk {
             (f64::INFINITY, f64::INFINITY)
         };
         (error, WorldFrames { bodies, tool })
+    }
+}
+
+/// The two branches of a choice, each with its bit and partial distance,
+/// nearest first (the branch with bit 0 on a tie).
+fn nearest_first<T>(distances: [f64; 2], branches: [T; 2]) -> [(usize, f64, T); 2] {
+    let [d0, d1] = distances;
+    let [b0, b1] = branches;
+    if d1 < d0 {
+        [(1, d1, b1), (0, d0, b0)]
+    } else {
+        [(0, d0, b0), (1, d1, b1)]
     }
 }
 

@@ -115,7 +115,7 @@ pub struct IkSolutions {
 impl IkSolutions {
     /// The solution of one branch.
     pub fn get(&self, branch: Branch) -> Option<&SVector<f64, 6>> {
-        self.branches[branch.index()].as_ref()
+        self.branches.get(branch.index()).and_then(Option::as_ref)
     }
 
     /// The solutions present, with their branches.
@@ -289,19 +289,19 @@ impl SphericalWristIk {
 
         let mut out = IkSolutions { branches: [None; 8] };
         let mut best_error = (f64::INFINITY, f64::INFINITY);
-        for (arm_index, arm) in arms.iter().enumerate() {
+        // Branch `2 arm + wrist`: the two wrist branches of each arm in turn.
+        for (arm, branches) in arms.iter().zip(out.branches.chunks_exact_mut(2)) {
             let Some(arm) = arm else { continue };
             let arm = self.arm_pose(*arm, &t06.rotation);
             let shared = self.wrist_shared(&arm.m);
-            for wrist_flipped in [false, true] {
+            for (wrist_flipped, branch) in [false, true].into_iter().zip(branches) {
                 let start = self.wrist_start(&shared, wrist_flipped, hint);
                 let wrist = self.wrist_finish(&arm.m, &start);
                 let (error, _) = self.check(&arm, &wrist, target);
                 if verified(error) {
                     let [q1, q2, q3] = arm.q;
                     let [q4, q5, q6] = wrist.q;
-                    out.branches[2 * arm_index + usize::from(wrist_flipped)] =
-                        Some(SVector::<f64, 6>::new(q1, q2, q3, q4, q5, q6));
+                    *branch = Some(SVector::<f64, 6>::new(q1, q2, q3, q4, q5, q6));
                 } else if error.0.max(error.1) < best_error.0.max(best_error.1) {
                     best_error = error;
                 }

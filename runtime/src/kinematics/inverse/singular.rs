@@ -36,15 +36,16 @@ impl SphericalWristIk {
     /// How close `q` is to each singularity.
     pub fn measures(&self, q: &SVector<f64, 6>) -> SingularityMeasures {
         let g = &self.geometry;
-        let theta = |i: usize| q[i] + g.offsets[i];
-        let beta = theta(2) + g.phi;
+        let [_, offset2, offset3, _, offset5, _] = g.offsets;
+        let (theta2, theta3, theta5) = (q[1] + offset2, q[2] + offset3, q[4] + offset5);
+        let beta = theta3 + g.phi;
         let (sb, cb) = libm::sincos(beta);
-        let (s2, c2) = libm::sincos(theta(1));
+        let (s2, c2) = libm::sincos(theta2);
         let along = g.a3 + g.forearm * cb;
         let across = g.c3 * g.forearm * sb;
         let x = g.a2 + along * c2 - across * s2;
         SingularityMeasures {
-            sin_q5: libm::sin(theta(4)),
+            sin_q5: libm::sin(theta5),
             sin_elbow: sb,
             cos_elbow: cb * sign(g.a3),
             shoulder_distance: x,

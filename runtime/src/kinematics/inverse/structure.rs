@@ -46,11 +46,13 @@ impl SphericalWristIk {
         let bodies = &kinematics.bodies;
         let mut offsets = [0.0; 6];
         let mut ds = [0.0; 6];
-        for (i, body) in bodies.iter().enumerate() {
+        for (i, ((body, body_offset), body_d)) in
+            bodies.iter().zip(&mut offsets).zip(&mut ds).enumerate()
+        {
             match body.motion {
                 JointMotion::Revolute { d, offset } => {
-                    offsets[i] = offset;
-                    ds[i] = d;
+                    *body_offset = offset;
+                    *body_d = d;
                 }
                 JointMotion::Prismatic { .. } => {
                     return Err(Unsupported::PrismaticJoint { joint: i + 1 }.into())
