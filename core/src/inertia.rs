@@ -123,7 +123,7 @@ impl<S: Scalar> BodyInertia<S> {
     }
 
     /// The same body seen from the parent of a body frame through its
-    /// `step` ([`BodyInertia::shifted`] of the rotated parts).
+    /// `step` (the parallel-axis shift of the rotated parts).
     #[inline(always)]
     pub fn to_parent(&self, step: &Step<S>) -> Self {
         self.shifted(

@@ -8,7 +8,7 @@
 //! IEEE operation lane by lane, with no fused multiply-add, and `sin_cos`
 //! is the scalar kernel ([`crate::trig`], [`crate::trig_f32`]) over the
 //! lanes: so each lane of a result is bit for bit what the scalar type
-//! gives for that state ([`crate::batch`]'s guarantee rests on this).
+//! gives for that state (`robodyn::batch`'s guarantee rests on this).
 
 use crate::{Real, Scalar};
 use core::fmt;

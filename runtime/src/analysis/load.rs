@@ -47,7 +47,7 @@
 //!
 //! The robot's own dynamics need no change for a new load: only the tool's
 //! motion enters, so one [`ToolState`] per sample serves any number of loads
-//! ([`load_torques`], [`joint_torques_for_loads`]).
+//! ([`load_torques`]).
 
 use crate::kinematics::ToolKinematics;
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3, Vector6};
