@@ -13,6 +13,7 @@
 use crate::{Real, Scalar};
 use core::fmt;
 use core::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+use nalgebra::SMatrix;
 use num_traits::{One, Zero};
 
 macro_rules! lanes {
@@ -160,6 +161,64 @@ macro_rules! lanes {
             #[inline(always)]
             fn lane(self, i: usize) -> $scalar {
                 self.to_array().get(i).copied().unwrap_or(0.0)
+            }
+
+            /// Entry by entry: the lanes of one entry of every state, then
+            /// one vector (a whole pass through arrays of `LANES` states,
+            /// so that the lane loop unrolls).
+            #[inline(always)]
+            fn pack<const R: usize, const C: usize>(
+                states: &[SMatrix<$scalar, R, C>],
+            ) -> SMatrix<Self, R, C> {
+                let mut packed = SMatrix::<Self, R, C>::zeros();
+                if let Ok(states) = <&[SMatrix<$scalar, R, C>; $lanes]>::try_from(states) {
+                    for (entry, value) in packed.as_mut_slice().iter_mut().enumerate() {
+                        let mut lanes = [0.0; $lanes];
+                        for (lane, state) in lanes.iter_mut().zip(states.iter()) {
+                            if let Some(x) = state.as_slice().get(entry) {
+                                *lane = *x;
+                            }
+                        }
+                        *value = Self::from_array(lanes);
+                    }
+                    return packed;
+                }
+                for (entry, value) in packed.as_mut_slice().iter_mut().enumerate() {
+                    let mut lanes = [0.0; $lanes];
+                    for (lane, state) in lanes.iter_mut().zip(states) {
+                        if let Some(x) = state.as_slice().get(entry) {
+                            *lane = *x;
+                        }
+                    }
+                    *value = Self::from_array(lanes);
+                }
+                packed
+            }
+
+            /// Entry by entry: one vector's lanes into that entry of each
+            /// state (a whole pass through an array of `LANES` states).
+            #[inline(always)]
+            fn unpack<const R: usize, const C: usize>(
+                packed: &SMatrix<Self, R, C>,
+                out: &mut [SMatrix<$scalar, R, C>],
+            ) {
+                if let Ok(out) = <&mut [SMatrix<$scalar, R, C>; $lanes]>::try_from(&mut *out) {
+                    for (entry, value) in packed.as_slice().iter().enumerate() {
+                        for (state, x) in out.iter_mut().zip(value.to_array()) {
+                            if let Some(slot) = state.as_mut_slice().get_mut(entry) {
+                                *slot = x;
+                            }
+                        }
+                    }
+                    return;
+                }
+                for (entry, value) in packed.as_slice().iter().enumerate() {
+                    for (state, x) in out.iter_mut().zip(value.to_array()) {
+                        if let Some(slot) = state.as_mut_slice().get_mut(entry) {
+                            *slot = x;
+                        }
+                    }
+                }
             }
         }
     };

@@ -4,6 +4,7 @@
 //! the same algorithms on.
 
 use crate::Scalar;
+use nalgebra::SMatrix;
 
 /// A number type robot dynamics run on: [`Scalar`]'s ring operations, model
 /// constants ([`Scalar::constant`], rounded for `f32`) and `sin_cos`, and
@@ -26,13 +27,40 @@ pub trait Real: Scalar + Default + Send + Sync {
     /// Lane `i` (zero for `i >= LANES`).
     fn lane(self, i: usize) -> Self::Lane;
 
+    /// Up to `LANES` matrices of lane values packed into one matrix of
+    /// `Self`, lane `l` from `states[l]` (zero where there is none).
+    #[inline(always)]
+    fn pack<const R: usize, const C: usize>(
+        states: &[SMatrix<Self::Lane, R, C>],
+    ) -> SMatrix<Self, R, C> {
+        let mut packed = SMatrix::<Self, R, C>::zeros();
+        for (entry, value) in packed.iter_mut().enumerate() {
+            *value = Self::from_lanes(|lane| {
+                states.get(lane).and_then(|s| s.as_slice().get(entry)).copied().unwrap_or_default()
+            });
+        }
+        packed
+    }
+
+    /// The lanes of `packed` into `out[0]`, `out[1]`, ... (as many as
+    /// `out` holds, at most `LANES`).
+    #[inline(always)]
+    fn unpack<const R: usize, const C: usize>(
+        packed: &SMatrix<Self, R, C>,
+        out: &mut [SMatrix<Self::Lane, R, C>],
+    ) {
+        for (lane, state) in out.iter_mut().enumerate().take(Self::LANES) {
+            *state = packed.map(|value| value.lane(lane));
+        }
+    }
+
     /// `(sin, cos)` of `N` values at once (each lane as
     /// [`Scalar::sin_cos`] would give it, bit for bit).
     #[inline(always)]
     fn sin_cos_n<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
         let mut sin = [Self::default(); N];
         let mut cos = [Self::default(); N];
-        for ((x, s), c) in x.into_iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
+        for ((x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
             (*s, *c) = x.sin_cos();
         }
         (sin, cos)

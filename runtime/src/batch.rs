@@ -63,27 +63,21 @@ fn same_length(expected: usize, others: &[(&'static str, usize)]) -> Result<(), 
     }
 }
 
-/// Up to `S::LANES` states in the lanes of one, zero where there is none.
+/// Up to `S::LANES` states in the lanes of one ([`Real::pack`]).
 #[inline(always)]
 fn pack<S: Real, const R: usize, const C: usize>(
     states: &[SMatrix<S::Lane, R, C>],
 ) -> SMatrix<S, R, C> {
-    SMatrix::from_fn(|r, c| {
-        S::from_lanes(|lane| {
-            states.get(lane).and_then(|m| m.get((r, c))).copied().unwrap_or_default()
-        })
-    })
+    S::pack(states)
 }
 
-/// The lanes of `packed` into `out` (as many as `out` holds).
+/// The lanes of `packed` into `out` ([`Real::unpack`]).
 #[inline(always)]
 fn unpack<S: Real, const R: usize, const C: usize>(
     packed: &SMatrix<S, R, C>,
     out: &mut [SMatrix<S::Lane, R, C>],
 ) {
-    for (lane, state) in out.iter_mut().enumerate() {
-        *state = packed.map(|value| value.lane(lane));
-    }
+    S::unpack(packed, out);
 }
 
 /// The batch functions for lanes of type `S` (`Batch::<F32x8>::gravity(...)`);
