@@ -77,8 +77,8 @@ pub fn regroup(bodies: &mut [BodyModel]) {
         // angle carries it into the parent: take theta = 0, whose sine and
         // cosine are exact.
         let mut at_zero = *body;
-        if let JointMotion::Revolute { d, .. } = body.motion {
-            at_zero.motion = JointMotion::Revolute { d, offset: 0.0 };
+        if let JointMotion::Revolute { .. } = body.motion {
+            at_zero.motion = JointMotion::Revolute { offset: 0.0 };
         }
         let step = Step::<f64>::new(&at_zero, 0.0);
         let (mass, first_moment, inertia) = moved;

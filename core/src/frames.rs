@@ -2,10 +2,11 @@
 //! joint position ([`Step`]) and general rigid transforms ([`Transform`]).
 //!
 //! A [`Step`] is what every algorithm walks the chain with. Its rotation is
-//! `R = Rx(alpha') Rz(theta)` (Craig's step, [`crate::body`]), kept as the
-//! two plane rotations rather than a 3x3 matrix: rotating a vector through
-//! it is two plane rotations (8 multiplications) where a general matrix
-//! takes 9, and a symmetric matrix `R S R^T` is two plane congruences.
+//! `R = Rz(gamma) Rx(alpha) Rz(theta)` ([`crate::body`]; `gamma = 0` for a
+//! D-H step), kept as plane rotations rather than a 3x3 matrix: rotating a
+//! vector through a D-H step is two plane rotations (8 multiplications)
+//! where a general matrix takes 9, and a symmetric matrix `R S R^T` is two
+//! plane congruences.
 //! A [`Transform`] is a general rotation and translation (nalgebra's
 //! `Matrix3<S>` and `Vector3<S>`), for the base, the tool and the world
 //! frames of forward kinematics; [`Transform::then_step`] composes one with
@@ -24,9 +25,14 @@ pub fn constant_vector<S: Scalar>(v: [f64; 3]) -> Vector3<S> {
 }
 
 /// The transform from a parent body frame into a body frame at one
-/// configuration: `R = Rx(alpha) Rz(theta)`, origin `o` in parent axes.
+/// configuration: `R = Rz(gamma) Rx(alpha) Rz(theta)`, origin `o` in parent
+/// axes (see [`crate::body`]; `gamma` is zero for every D-H step, and its
+/// rotation is then skipped).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Step<S> {
+    turns_gamma: bool,
+    cos_gamma: S,
+    sin_gamma: S,
     cos_alpha: S,
     sin_alpha: S,
     cos_theta: S,
@@ -35,11 +41,32 @@ pub struct Step<S> {
     pub origin: Vector3<S>,
 }
 
+/// `Rz v` for `Rz = [[c, -s, 0], [s, c, 0], [0, 0, 1]]`.
+#[inline(always)]
+fn rz<S: Scalar>(c: S, s: S, v: Vector3<S>) -> Vector3<S> {
+    Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z)
+}
+
+/// `Rz^T v`.
+#[inline(always)]
+fn rz_transpose<S: Scalar>(c: S, s: S, v: Vector3<S>) -> Vector3<S> {
+    Vector3::new(c * v.x + s * v.y, c * v.y - s * v.x, v.z)
+}
+
 impl<S: Scalar> Step<S> {
     /// All zeros: a placeholder for scratch space, not a rotation.
     pub fn zeroed() -> Self {
         let z = S::zero();
-        Step { cos_alpha: z, sin_alpha: z, cos_theta: z, sin_theta: z, origin: Vector3::zeros() }
+        Step {
+            turns_gamma: false,
+            cos_gamma: z,
+            sin_gamma: z,
+            cos_alpha: z,
+            sin_alpha: z,
+            cos_theta: z,
+            sin_theta: z,
+            origin: Vector3::zeros(),
+        }
     }
 
     /// The step of `body` at joint position `q` (one `sin_cos` per revolute joint).
@@ -54,24 +81,35 @@ impl<S: Scalar> Step<S> {
         }
     }
 
-    /// The fixed part `Rx(alpha') Tx(a')` of `body`'s step (`theta = 0`, no
-    /// offset along z): the frame the joint moves relative to.
-    pub fn fixed(body: &BodyModel) -> Self {
-        let (one, zero) = (S::one(), S::zero());
+    /// A step of `body`'s placement with the given `theta` and origin.
+    #[inline(always)]
+    fn with(body: &BodyModel, cos_theta: S, sin_theta: S, origin: Vector3<S>) -> Self {
+        let p = &body.placement;
         Step {
-            cos_alpha: S::constant(body.cos_alpha),
-            sin_alpha: S::constant(body.sin_alpha),
-            cos_theta: one,
-            sin_theta: zero,
-            origin: Vector3::new(S::constant(body.a), zero, zero),
+            turns_gamma: p.turns_gamma(),
+            cos_gamma: S::constant(p.cos_gamma),
+            sin_gamma: S::constant(p.sin_gamma),
+            cos_alpha: S::constant(p.cos_alpha),
+            sin_alpha: S::constant(p.sin_alpha),
+            cos_theta,
+            sin_theta,
+            origin,
         }
+    }
+
+    /// The joint frame of `body` before its motion: its placement alone
+    /// (`q + offset = 0` for either kind of joint).
+    pub fn fixed(body: &BodyModel) -> Self {
+        let p = &body.placement;
+        let (cos_beta, sin_beta) = (S::constant(p.cos_beta), S::constant(p.sin_beta));
+        Self::with(body, cos_beta, sin_beta, constant_vector(p.origin))
     }
 
     /// `theta = q + offset` of a revolute joint; `None` for a prismatic one.
     #[inline(always)]
     pub fn angle(body: &BodyModel, q: S) -> Option<S> {
         match body.motion {
-            JointMotion::Revolute { offset, .. } => {
+            JointMotion::Revolute { offset } => {
                 Some(if offset == 0.0 { q } else { q + S::constant(offset) })
             }
             JointMotion::Prismatic { .. } => None,
@@ -82,41 +120,30 @@ impl<S: Scalar> Step<S> {
     /// `theta = q + offset` ([`Step::angle`]), for callers that have them.
     #[inline(always)]
     pub fn revolute(body: &BodyModel, sin_theta: S, cos_theta: S) -> Self {
-        let d = match body.motion {
-            JointMotion::Revolute { d, .. } => d,
-            JointMotion::Prismatic { .. } => 0.0,
-        };
-        // o = Rx(alpha) (a, 0, d) = (a, -sin(alpha) d, cos(alpha) d)
-        let origin = constant_vector([body.a, -body.sin_alpha * d, body.cos_alpha * d]);
-        Step {
-            cos_alpha: S::constant(body.cos_alpha),
-            sin_alpha: S::constant(body.sin_alpha),
-            cos_theta,
-            sin_theta,
-            origin,
-        }
+        Self::with(body, cos_theta, sin_theta, constant_vector(body.placement.origin))
     }
 
-    /// The step of a prismatic `body` at joint position `q`.
+    /// The step of a prismatic `body` at joint position `q`: the placement's
+    /// rotation, its origin moved by `q + offset` along the joint axis.
     #[inline(always)]
     fn prismatic(body: &BodyModel, q: S) -> Self {
-        let (cos_theta, sin_theta, offset) = match body.motion {
-            JointMotion::Prismatic { cos_theta, sin_theta, offset } => {
-                (cos_theta, sin_theta, offset)
-            }
-            JointMotion::Revolute { .. } => (1.0, 0.0, 0.0),
-        };
-        let cos_alpha = S::constant(body.cos_alpha);
-        let sin_alpha = S::constant(body.sin_alpha);
+        let p = &body.placement;
+        let offset = body.offset();
         let d = if offset == 0.0 { q } else { q + S::constant(offset) };
-        let origin = Vector3::new(S::constant(body.a), -(sin_alpha * d), cos_alpha * d);
-        Step {
-            cos_alpha,
-            sin_alpha,
-            cos_theta: S::constant(cos_theta),
-            sin_theta: S::constant(sin_theta),
-            origin,
-        }
+        let [x, y, z] = p.origin.map(S::constant);
+        // The axis in parent axes: Rz(gamma) Rx(alpha) z = Rz(gamma) (0, -sa, ca).
+        let (ca, sa) = (S::constant(p.cos_alpha), S::constant(p.sin_alpha));
+        let origin = if p.turns_gamma() {
+            let axis = rz(
+                S::constant(p.cos_gamma),
+                S::constant(p.sin_gamma),
+                Vector3::new(S::zero(), -sa, ca),
+            );
+            Vector3::new(x, y, z) + axis * d
+        } else {
+            Vector3::new(x, y - sa * d, z + ca * d)
+        };
+        Self::with(body, S::constant(p.cos_beta), S::constant(p.sin_beta), origin)
     }
 
     /// The steps of all `bodies` at `q`, each handed to `set(index, step)`,
@@ -150,7 +177,8 @@ impl<S: Scalar> Step<S> {
     /// `R^T v`: parent-frame axes to body-frame axes.
     #[inline(always)]
     pub fn to_body(&self, v: Vector3<S>) -> Vector3<S> {
-        // Rx(alpha)^T first, then Rz(theta)^T.
+        // Rz(gamma)^T, Rx(alpha)^T, then Rz(theta)^T.
+        let v = if self.turns_gamma { rz_transpose(self.cos_gamma, self.sin_gamma, v) } else { v };
         let y = self.cos_alpha * v.y + self.sin_alpha * v.z;
         let z = self.cos_alpha * v.z - self.sin_alpha * v.y;
         Vector3::new(
@@ -163,27 +191,38 @@ impl<S: Scalar> Step<S> {
     /// `R v`: body-frame axes to parent-frame axes.
     #[inline(always)]
     pub fn to_parent(&self, v: Vector3<S>) -> Vector3<S> {
-        // Rz(theta) first, then Rx(alpha).
+        // Rz(theta) first, then Rx(alpha), then Rz(gamma).
         let x = self.cos_theta * v.x - self.sin_theta * v.y;
         let y = self.sin_theta * v.x + self.cos_theta * v.y;
-        Vector3::new(
+        let v = Vector3::new(
             x,
             self.cos_alpha * y - self.sin_alpha * v.z,
             self.sin_alpha * y + self.cos_alpha * v.z,
-        )
+        );
+        if self.turns_gamma {
+            rz(self.cos_gamma, self.sin_gamma, v)
+        } else {
+            v
+        }
     }
 
-    /// `(R v).z`, the same arithmetic as the z of [`Step::to_parent`].
+    /// `(R v).z`, the same arithmetic as the z of [`Step::to_parent`]
+    /// (`Rz(gamma)` keeps z).
     #[inline(always)]
     pub fn z_to_parent(&self, v: Vector3<S>) -> S {
         self.sin_alpha * (self.sin_theta * v.x + self.cos_theta * v.y) + self.cos_alpha * v.z
     }
 
     /// The body's z axis (its joint axis) in parent axes: `R e_z`, the
-    /// third column of `R`, `(0, -sin alpha, cos alpha)`.
+    /// third column of `R`, `Rz(gamma) (0, -sin alpha, cos alpha)`.
     #[inline(always)]
     pub fn axis(&self) -> Vector3<S> {
-        Vector3::new(S::zero(), -self.sin_alpha, self.cos_alpha)
+        let axis = Vector3::new(S::zero(), -self.sin_alpha, self.cos_alpha);
+        if self.turns_gamma {
+            rz(self.cos_gamma, self.sin_gamma, axis)
+        } else {
+            axis
+        }
     }
 
     /// `R S R^T` of a symmetric matrix given in body axes: `Rz(theta)` and
@@ -198,12 +237,23 @@ impl<S: Scalar> Step<S> {
         // Rx: rotates the (y, z) plane, x fixed.
         let (yy, zz, yz, xy, xz) =
             plane_congruence(self.cos_alpha, self.sin_alpha, yy, s.zz, yz, xy, xz);
+        if !self.turns_gamma {
+            return Sym3 { xx, yy, zz, xy, xz, yz };
+        }
+        // Rz(gamma): the (x, y) plane again.
+        let (xx, yy, xy, xz, yz) =
+            plane_congruence(self.cos_gamma, self.sin_gamma, xx, yy, xy, xz, yz);
         Sym3 { xx, yy, zz, xy, xz, yz }
     }
 
-    /// `R = Rx(alpha) Rz(theta)` as a matrix.
+    /// `R = Rz(gamma) Rx(alpha) Rz(theta)` as a matrix.
     pub fn rotation(&self) -> Matrix3<S> {
-        rx_rz(self.cos_alpha, self.sin_alpha, self.cos_theta, self.sin_theta)
+        let r = rx_rz(self.cos_alpha, self.sin_alpha, self.cos_theta, self.sin_theta);
+        if !self.turns_gamma {
+            return r;
+        }
+        let (c, s, zero, one) = (self.cos_gamma, self.sin_gamma, S::zero(), S::one());
+        Matrix3::new(c, -s, zero, s, c, zero, zero, zero, one) * r
     }
 
     /// The step as a general transform.

@@ -18,6 +18,11 @@ pub enum Convention {
     Standard,
     /// Craig's `T(i-1 -> i) = Rx(alpha) Tx(a) Rz(theta) Tz(d)`.
     Modified,
+    /// No D-H table: each joint is placed by a rigid transform
+    /// ([`Joint::origin`], from the previous link frame, as URDF's `origin`)
+    /// and moves about or along its [`Joint::axis`]; its link frame is the
+    /// joint frame after the motion.
+    Placed,
 }
 
 /// How a joint moves.
@@ -148,8 +153,9 @@ pub struct JointLimits {
     pub effort: Option<f64>,
 }
 
-/// One row of the D-H table with everything attached to it.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+/// One joint (a row of the D-H table, or a placed joint) with everything
+/// attached to it.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Joint {
     /// revolute or prismatic
     pub joint_type: JointType,
@@ -171,6 +177,33 @@ pub struct Joint {
     pub motor: Option<Motor>,
     /// the link this joint moves, in its link frame
     pub link: Link,
+    /// [`Convention::Placed`]: the joint frame in the previous link frame
+    /// (the base frame for the first joint); unused by D-H tables
+    pub origin: Pose,
+    /// [`Convention::Placed`]: the unit axis the joint turns about or slides
+    /// along, in the joint frame; unused by D-H tables
+    pub axis: [f64; 3],
+}
+
+impl Default for Joint {
+    /// A massless revolute joint with every length and angle zero, its axis
+    /// z.
+    fn default() -> Self {
+        Joint {
+            joint_type: JointType::Revolute,
+            a: 0.0,
+            alpha: 0.0,
+            d: 0.0,
+            theta: 0.0,
+            offset: 0.0,
+            limits: JointLimits::default(),
+            friction: Friction::default(),
+            motor: None,
+            link: Link::default(),
+            origin: Pose::IDENTITY,
+            axis: [0.0, 0.0, 1.0],
+        }
+    }
 }
 
 /// A whole robot file.

@@ -160,28 +160,22 @@ fn potential_energy<const N: usize>(ne: &NewtonEuler<N>, q: &SVector<f64, N>) ->
     let mut origin = SVector::<f64, 3>::zeros();
     let mut energy = 0.0;
     for (body, &qi) in ne.bodies().iter().zip(q.iter()) {
-        let (theta, d) = match body.motion {
-            JointMotion::Revolute { d, offset } => (qi + offset, d),
-            JointMotion::Prismatic { cos_theta, sin_theta, offset } => {
-                (sin_theta.atan2(cos_theta), qi + offset)
+        // The placement's rotation and origin, then the joint's motion.
+        let fixed = body.placement.rotation();
+        let placed = SVector::<f64, 3>::from(body.placement.origin);
+        let (step, step_origin) = match body.motion {
+            JointMotion::Revolute { offset } => {
+                let theta = qi + offset;
+                let (s, c) = (theta.sin(), theta.cos());
+                let rz = SMatrix::<f64, 3, 3>::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
+                (fixed * rz, placed)
+            }
+            JointMotion::Prismatic { offset } => {
+                (fixed, placed + fixed * SVector::<f64, 3>::new(0.0, 0.0, qi + offset))
             }
         };
-        let (ca, sa) = (body.cos_alpha, body.sin_alpha);
-        let rx = SMatrix::<f64, 3, 3>::new(1.0, 0.0, 0.0, 0.0, ca, -sa, 0.0, sa, ca);
-        let rz = SMatrix::<f64, 3, 3>::new(
-            theta.cos(),
-            -theta.sin(),
-            0.0,
-            theta.sin(),
-            theta.cos(),
-            0.0,
-            0.0,
-            0.0,
-            1.0,
-        );
-        origin += rotation
-            * (SVector::<f64, 3>::new(body.a, 0.0, 0.0) + rx * SVector::<f64, 3>::new(0.0, 0.0, d));
-        rotation = rotation * rx * rz;
+        origin += rotation * step_origin;
+        rotation *= step;
         let h = SVector::<f64, 3>::from(body.first_moment);
         let com_moment = rotation * h + origin * body.mass;
         energy -= SVector::<f64, 3>::from(g).dot(&com_moment);

@@ -93,9 +93,10 @@ impl Rng {
     /// prismatic, offsets, motors and friction on every other joint, a
     /// rotated base, gravity off the vertical, a tool and a payload.
     pub fn robot_yaml(&mut self, name: &str, convention: Convention, dof: usize) -> String {
+        // A robot file is a D-H table; placed joints come from URDF files.
         let convention = match convention {
-            Convention::Standard => "standard",
             Convention::Modified => "modified",
+            Convention::Standard | Convention::Placed => "standard",
         };
         let mut yaml = format!(
             "name: {name}\nconvention: {convention}\ngravity: [{:.3}, {:.3}, -9.81]\n\

@@ -266,7 +266,19 @@ impl Reader<'_> {
             None => Link::default(),
         };
 
-        let joint = Joint { joint_type, a, alpha, d, theta, offset, limits, friction, motor, link };
+        let joint = Joint {
+            joint_type,
+            a,
+            alpha,
+            d,
+            theta,
+            offset,
+            limits,
+            friction,
+            motor,
+            link,
+            ..Joint::default()
+        };
         Ok((joint, name, name_node))
     }
 

@@ -11,6 +11,13 @@ pub enum Unsupported {
         /// 1-based
         joint: usize,
     },
+    /// a joint's placement is not a D-H step (the closed form reads the arm's
+    /// D-H table; a placed robot, as from a URDF, whose frames are not D-H
+    /// frames has none)
+    NotDenavitHartenberg {
+        /// 1-based
+        joint: usize,
+    },
     /// axis 2 is not perpendicular to axis 1
     ShoulderNotPerpendicular {
         /// cosine of the angle between axes 1 and 2
@@ -54,6 +61,11 @@ impl fmt::Display for Unsupported {
             Unsupported::PrismaticJoint { joint } => {
                 write!(f, "joint {joint} is prismatic (six revolute joints needed)")
             }
+            Unsupported::NotDenavitHartenberg { joint } => write!(
+                f,
+                "joint {joint}'s frame is not a Denavit-Hartenberg step (the closed form needs \
+                 the arm as a D-H table)"
+            ),
             Unsupported::ShoulderNotPerpendicular { cos_angle } => {
                 write!(f, "axes 1 and 2 are not perpendicular (cos of their angle {cos_angle:.3e})")
             }

@@ -258,9 +258,9 @@ impl SphericalWristIk {
 
     /// What the wrist branches of `M` share: `M = Rz(t4) Rx(a5) Rz(t5) Rx(a6) Rz(t6)`.
     pub(super) fn wrist_shared(&self, m: &Matrix3<f64>) -> WristShared {
-        let b = &self.kin.bodies;
-        let (c5, s5) = (b[4].cos_alpha, b[4].sin_alpha);
-        let (c6, s6) = (b[5].cos_alpha, b[5].sin_alpha);
+        let [.., dh5, dh6] = &self.geometry.table;
+        let (c5, s5) = (dh5.cos_alpha, dh5.sin_alpha);
+        let (c6, s6) = (dh6.cos_alpha, dh6.sin_alpha);
         let (mx, my, mz) = (m[(0, 2)], m[(1, 2)], m[(2, 2)]);
         let m_xy = libm::hypot(mx, my);
         let cos5 = ((c5 * c6 - mz) / (s5 * s6)).clamp(-1.0, 1.0);
@@ -309,11 +309,11 @@ impl SphericalWristIk {
     /// of `M` (so `theta6` takes up the rounding of `theta4` near the
     /// singularity).
     pub(super) fn wrist_finish(&self, m: &Matrix3<f64>, start: &WristStart) -> Wrist {
-        let b = &self.kin.bodies;
         let (s4, c4) = libm::sincos(start.theta4);
         let (st5, ct5) = libm::sincos(start.theta5);
-        let (c5, s5) = (b[4].cos_alpha, b[4].sin_alpha);
-        let (c6, s6) = (b[5].cos_alpha, b[5].sin_alpha);
+        let [.., dh5, dh6] = &self.geometry.table;
+        let (c5, s5) = (dh5.cos_alpha, dh5.sin_alpha);
+        let (c6, s6) = (dh6.cos_alpha, dh6.sin_alpha);
         let partial = rx_rz(1.0, 0.0, c4, s4) * rx_rz(c5, s5, ct5, st5) * rx_rz(c6, s6, 1.0, 0.0);
         // Rz(t6): the first column of `partial^T M`.
         let first = m.column(0);

@@ -6,7 +6,7 @@ use crate::kinematics::error::{IkError, Unsupported};
 use crate::kinematics::forward::Kinematics;
 use crate::kinematics::rates::all_finite;
 use nalgebra::{Matrix3, Vector3};
-use robodyn_core::body::{BodyModel, JointMotion};
+use robodyn_core::body::{BodyModel, DhStep, JointMotion};
 use robodyn_core::frames::Step;
 use robodyn_core::Transform;
 
@@ -35,8 +35,20 @@ pub(super) struct Geometry {
     /// `Rx(alpha'4)^T`: body 3's axes into those of axis 4
     pub(super) fixed4_transpose: Matrix3<f64>,
     pub(super) offsets: [f64; 6],
+    /// the arm's D-H table, as the body chain has it
+    pub(super) table: [DhStep; 6],
     /// a length scale of the arm, m
     pub(super) scale: f64,
+}
+
+/// `Rx(alpha') Tx(a')`: the fixed part of a D-H step before the joint's
+/// motion and its `d`.
+fn x_step(dh: &DhStep) -> Transform<f64> {
+    let (c, s) = (dh.cos_alpha, dh.sin_alpha);
+    Transform {
+        rotation: Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
+        translation: Vector3::new(dh.a, 0.0, 0.0),
+    }
 }
 
 impl SphericalWristIk {
@@ -46,20 +58,20 @@ impl SphericalWristIk {
         let bodies = &kinematics.bodies;
         let mut offsets = [0.0; 6];
         let mut ds = [0.0; 6];
-        for (i, ((body, body_offset), body_d)) in
-            bodies.iter().zip(&mut offsets).zip(&mut ds).enumerate()
+        let mut table = [DhStep { cos_alpha: 1.0, sin_alpha: 0.0, a: 0.0, d: 0.0 }; 6];
+        for (i, (((body, body_offset), body_d), dh)) in
+            bodies.iter().zip(&mut offsets).zip(&mut ds).zip(&mut table).enumerate()
         {
             match body.motion {
-                JointMotion::Revolute { d, offset } => {
-                    *body_offset = offset;
-                    *body_d = d;
-                }
+                JointMotion::Revolute { offset } => *body_offset = offset,
                 JointMotion::Prismatic { .. } => {
                     return Err(Unsupported::PrismaticJoint { joint: i + 1 }.into())
                 }
             }
+            *dh = body.dh().ok_or(Unsupported::NotDenavitHartenberg { joint: i + 1 })?;
+            *body_d = dh.d;
         }
-        let finite = bodies.iter().all(|b| all_finite([b.cos_alpha, b.sin_alpha, b.a].iter()))
+        let finite = table.iter().all(|b| all_finite([b.cos_alpha, b.sin_alpha, b.a].iter()))
             && all_finite(offsets.iter().chain(ds.iter()))
             && kinematics.base.is_finite()
             && kinematics.tool.is_finite();
@@ -67,38 +79,38 @@ impl SphericalWristIk {
             return Err(IkError::NonFinite);
         }
         let scale = 1.0
-            + bodies.iter().map(|b| libm::fabs(b.a)).sum::<f64>()
+            + table.iter().map(|b| libm::fabs(b.a)).sum::<f64>()
             + ds.iter().map(|d| libm::fabs(*d)).sum::<f64>();
 
-        if libm::fabs(bodies[1].cos_alpha) > ANGLE_TOL {
-            return Err(
-                Unsupported::ShoulderNotPerpendicular { cos_angle: bodies[1].cos_alpha }.into()
-            );
+        let [dh1, dh2, dh3, dh4, ..] = table;
+        if libm::fabs(dh2.cos_alpha) > ANGLE_TOL {
+            return Err(Unsupported::ShoulderNotPerpendicular { cos_angle: dh2.cos_alpha }.into());
         }
-        if libm::fabs(bodies[2].sin_alpha) > ANGLE_TOL {
-            return Err(Unsupported::ElbowNotParallel { sin_angle: bodies[2].sin_alpha }.into());
+        if libm::fabs(dh3.sin_alpha) > ANGLE_TOL {
+            return Err(Unsupported::ElbowNotParallel { sin_angle: dh3.sin_alpha }.into());
         }
         let wrist = wrist_centre(bodies, scale)?;
 
-        let c3 = sign(bodies[2].cos_alpha);
+        let c3 = sign(dh3.cos_alpha);
         let w3 = wrist.in_frame_3;
         let forearm = libm::hypot(w3.x, w3.y);
-        let a3 = bodies[2].a;
+        let a3 = dh3.a;
         if libm::fabs(a3) <= LENGTH_TOL * scale || forearm <= LENGTH_TOL * scale {
             return Err(Unsupported::NoElbow { upper_arm: libm::fabs(a3), forearm }.into());
         }
         let geometry = Geometry {
-            first_inverse: Step::fixed(&bodies[0]).transform().inverse(),
+            first_inverse: x_step(&dh1).inverse(),
             d1: ds[0],
-            s2: sign(bodies[1].sin_alpha),
-            a2: bodies[1].a,
+            s2: sign(dh2.sin_alpha),
+            a2: dh2.a,
             a3,
             c3,
             height: ds[1] + c3 * (w3.z + ds[2]),
             forearm,
             phi: libm::atan2(w3.y, w3.x),
             wrist_in_6: wrist.in_frame_6,
-            fixed4_transpose: Step::<f64>::fixed(&bodies[3]).rotation().transpose(),
+            fixed4_transpose: x_step(&dh4).rotation.transpose(),
+            table,
             offsets,
             scale,
         };
