@@ -114,32 +114,30 @@ impl Placement {
         let r = t.rotation.map(snap_unit);
         let origin = [t.translation.x, t.translation.y, t.translation.z];
         // R = Rz(g) Rx(a) Rz(b): R[2][2] = ca, (R[0][2], R[1][2]) = sa (sg, -cg),
-        // (R[2][0], R[2][1]) = sa (sb, cb).
-        let (r02, r12) = (r[(0, 2)], r[(1, 2)]);
-        let lean = libm::hypot(r02, r12);
+        // (R[2][0], R[2][1]) = sa (sb, cb) (nalgebra's m13 is R[0][2]).
+        let lean = libm::hypot(r.m13, r.m23);
         if lean <= 4.0 * f64::EPSILON {
-            // The axis stays on z: R = Rz(b) or Rz(b) flipped by Rx(pi).
-            let ca = if r[(2, 2)] < 0.0 { -1.0 } else { 1.0 };
-            // R = Rx(a) Rz(b): first row (cb, -sb, 0), second row ca (sb, cb, 0).
+            // The axis stays on z: R = Rx(a) Rz(b) with a = 0 or pi, whose
+            // first row is (cb, -sb, 0).
             return Placement {
-                cos_alpha: ca,
+                cos_alpha: if r.m33 < 0.0 { -1.0 } else { 1.0 },
                 sin_alpha: 0.0,
-                cos_beta: snap_unit(r[(0, 0)]),
-                sin_beta: snap_unit(-r[(0, 1)]),
+                cos_beta: r.m11,
+                sin_beta: -r.m12,
                 origin,
                 ..Placement::IDENTITY
             };
         }
         // gamma = 0 when R[0][2] = 0 (sa then carries the sign of -R[1][2]).
         let (sin_alpha, cos_gamma, sin_gamma) =
-            if r02 == 0.0 { (-r12, 1.0, 0.0) } else { (lean, -r12 / lean, r02 / lean) };
+            if r.m13 == 0.0 { (-r.m23, 1.0, 0.0) } else { (lean, -r.m23 / lean, r.m13 / lean) };
         Placement {
             cos_gamma: snap_unit(cos_gamma),
             sin_gamma: snap_unit(sin_gamma),
-            cos_alpha: r[(2, 2)],
+            cos_alpha: r.m33,
             sin_alpha,
-            cos_beta: snap_unit(r[(2, 1)] / sin_alpha),
-            sin_beta: snap_unit(r[(2, 0)] / sin_alpha),
+            cos_beta: snap_unit(r.m32 / sin_alpha),
+            sin_beta: snap_unit(r.m31 / sin_alpha),
             origin,
         }
     }
