@@ -139,10 +139,8 @@ fn generate_writes_code_and_counts_operations() {
     for function in ["inverse_dynamics", "mass_matrix", "coriolis", "gravity", "friction"] {
         let entry = &stats[function];
         let total = entry["total"].as_u64().expect("total");
-        let parts: u64 = ["add", "mul", "div", "trig", "sqrt"]
-            .iter()
-            .map(|k| entry[*k].as_u64().expect(k))
-            .sum();
+        let parts: u64 =
+            ["add", "mul", "div", "trig"].iter().map(|k| entry[*k].as_u64().expect(k)).sum();
         assert_eq!(total, parts, "{function}");
     }
     // The PUMA's first joint angle never matters to M or G (its axis is

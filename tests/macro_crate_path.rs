@@ -28,6 +28,19 @@ mod runtime {
         fn coriolis(&self, q: &SVector<S, N>, qd: &SVector<S, N>) -> SVector<S, N>;
         fn gravity(&self, q: &SVector<S, N>) -> SVector<S, N>;
         fn friction(&self, qd: &SVector<S, N>) -> SVector<S, N>;
+        fn forward_dynamics(
+            &self,
+            q: &SVector<S, N>,
+            qd: &SVector<S, N>,
+            tau: &SVector<S, N>,
+        ) -> SVector<S, N>;
+        fn mass_matrix_inverse(&self, q: &SVector<S, N>) -> SMatrix<S, N, N>;
+        fn inverse_dynamics_derivatives(
+            &self,
+            q: &SVector<S, N>,
+            qd: &SVector<S, N>,
+            qdd: &SVector<S, N>,
+        ) -> (SMatrix<S, N, N>, SMatrix<S, N, N>);
     }
 }
 

@@ -65,6 +65,7 @@ pub fn parameter_name(input: Input) -> &'static str {
         Input::Position => "q",
         Input::Velocity => "qd",
         Input::Acceleration => "qdd",
+        Input::Torque => "tau",
     }
 }
 
@@ -176,7 +177,12 @@ pub fn emit_body(
                     writer.counts.trig += 1;
                 }
             }
-            Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(_) | Node::Sign(_) => {
+            Node::Add(..)
+            | Node::Sub(..)
+            | Node::Mul(..)
+            | Node::Div(..)
+            | Node::Neg(_)
+            | Node::Sign(_) => {
                 let name = match bound {
                     Some(name) => name.to_string(),
                     None if uses > 1 => {
@@ -220,7 +226,7 @@ fn angle_stem(graph: &Graph, arg: NodeId) -> String {
 fn inputs_only(graph: &Graph, id: NodeId) -> bool {
     match graph.node(id) {
         Node::Constant(_) | Node::Variable(..) => true,
-        Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
+        Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
             inputs_only(graph, a) && inputs_only(graph, b)
         }
         Node::Neg(a) | Node::Sign(a) => inputs_only(graph, a),
@@ -297,6 +303,12 @@ impl Writer<'_> {
                     let left = self.expression(a, Precedence::Product).0;
                     let right = self.expression(b, Precedence::Unary).0;
                     (format!("{left} * {right}"), Precedence::Product)
+                }
+                Node::Div(a, b) => {
+                    self.counts.div += 1;
+                    let left = self.expression(a, Precedence::Product).0;
+                    let right = self.expression(b, Precedence::Unary).0;
+                    (format!("{left} / {right}"), Precedence::Product)
                 }
                 Node::Neg(a) => {
                     self.counts.neg += 1;

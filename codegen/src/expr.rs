@@ -19,7 +19,7 @@ use robodyn_core::scalar::{sign, snap_unit};
 use robodyn_core::Scalar;
 use std::cell::RefCell;
 use std::collections::HashMap;
-use std::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// Index of a node in a [`Graph`].
 pub type NodeId = u32;
@@ -33,6 +33,8 @@ pub enum Input {
     Velocity,
     /// joint acceleration `qdd`
     Acceleration,
+    /// joint torque `tau` (the forward dynamics' input)
+    Torque,
 }
 
 /// One node of the graph.
@@ -48,6 +50,9 @@ pub enum Node {
     Sub(NodeId, NodeId),
     /// `a * b`
     Mul(NodeId, NodeId),
+    /// `a / b` (forward dynamics: the pivots of the mass matrix's
+    /// factorisation)
+    Div(NodeId, NodeId),
     /// `-a`
     Neg(NodeId),
     /// `sin a` (emitted together with `Cos` of the same argument as one `sin_cos`)
@@ -64,7 +69,9 @@ impl Node {
     pub fn operands(self) -> impl Iterator<Item = NodeId> {
         let (a, b) = match self {
             Node::Constant(_) | Node::Variable(..) => (None, None),
-            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => (Some(a), Some(b)),
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
+                (Some(a), Some(b))
+            }
             Node::Neg(a) | Node::Sin(a) | Node::Cos(a) | Node::Sign(a) => (Some(a), None),
         };
         a.into_iter().chain(b)
@@ -390,6 +397,36 @@ impl Graph {
         (self.intern(Node::Sin(a)), self.intern(Node::Cos(a)))
     }
 
+    /// `a / b`. A constant divisor becomes a multiplication by its
+    /// reciprocal (within an ulp of the division, and cheaper); a quotient of
+    /// constants folds; negations move out, as for products.
+    pub fn div(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        match (self.constant_value(a), self.constant_value(b)) {
+            (Some(x), Some(y)) => return self.constant(x / y),
+            (Some(0.0), None) => return self.constant(0.0),
+            (_, Some(y)) => {
+                let reciprocal = self.constant(1.0 / y);
+                return self.mul(a, reciprocal);
+            }
+            _ => {}
+        }
+        if a == b {
+            return self.constant(1.0);
+        }
+        match (self.negated(a), self.negated(b)) {
+            (Some(x), Some(y)) => self.div(x, y),
+            (Some(x), None) => {
+                let quotient = self.div(x, b);
+                self.neg(quotient)
+            }
+            (None, Some(y)) => {
+                let quotient = self.div(a, y);
+                self.neg(quotient)
+            }
+            (None, None) => self.intern(Node::Div(a, b)),
+        }
+    }
+
     /// `sign a`.
     pub fn sign(&mut self, a: NodeId) -> NodeId {
         match self.constant_value(a) {
@@ -411,6 +448,7 @@ impl Graph {
                 Node::Add(a, b) => v(a) + v(b),
                 Node::Sub(a, b) => v(a) - v(b),
                 Node::Mul(a, b) => v(a) * v(b),
+                Node::Div(a, b) => v(a) / v(b),
                 Node::Neg(a) => -v(a),
                 Node::Sin(a) => v(a).sin(),
                 Node::Cos(a) => v(a).cos(),
@@ -494,6 +532,19 @@ impl AddAssign for Sym {
 impl SubAssign for Sym {
     fn sub_assign(&mut self, o: Sym) {
         *self = *self - o;
+    }
+}
+
+impl Div for Sym {
+    type Output = Sym;
+    fn div(self, o: Sym) -> Sym {
+        Sym(with_graph(|g| g.div(self.0, o.0)))
+    }
+}
+
+impl DivAssign for Sym {
+    fn div_assign(&mut self, o: Sym) {
+        *self = *self / o;
     }
 }
 

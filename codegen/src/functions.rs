@@ -68,6 +68,9 @@ pub enum Shape {
     /// a rigid transform as an `Isometry3<f64>`, traced as its rotation
     /// matrix row-major and then its translation
     Pose,
+    /// two general `rows x columns` matrices, traced one after the other,
+    /// each row-major, returned as a pair
+    MatrixPair(Dim, Dim),
 }
 
 /// One row of the table.
@@ -87,7 +90,7 @@ pub struct FunctionSpec {
     pub shape: Shape,
 }
 
-use Input::{Acceleration, Position, Velocity};
+use Input::{Acceleration, Position, Torque, Velocity};
 
 /// Every generated function, in the order the code lists them.
 pub const FUNCTIONS: &[FunctionSpec] = &[
@@ -130,6 +133,30 @@ pub const FUNCTIONS: &[FunctionSpec] = &[
         inputs: &[Velocity],
         traced: Function::Friction,
         shape: Shape::Vector(Dim::Joints),
+    },
+    FunctionSpec {
+        name: "forward_dynamics",
+        doc: "Forward dynamics `qdd = M(q)^-1 (tau - V(q, qd) - G(q) - friction(qd))`",
+        trait_: Trait::Dynamics,
+        inputs: &[Position, Velocity, Torque],
+        traced: Function::ForwardDynamics,
+        shape: Shape::Vector(Dim::Joints),
+    },
+    FunctionSpec {
+        name: "mass_matrix_inverse",
+        doc: "The inverse mass matrix `M(q)^-1` (symmetric)",
+        trait_: Trait::Dynamics,
+        inputs: &[Position],
+        traced: Function::MassMatrixInverse,
+        shape: Shape::Symmetric,
+    },
+    FunctionSpec {
+        name: "inverse_dynamics_derivatives",
+        doc: "`(d tau / d q, d tau / d qd)` of the inverse dynamics (friction's sign taken as constant)",
+        trait_: Trait::Dynamics,
+        inputs: &[Position, Velocity, Acceleration],
+        traced: Function::InverseDynamicsDerivatives,
+        shape: Shape::MatrixPair(Dim::Joints, Dim::Joints),
     },
     FunctionSpec {
         name: "tool_pose",

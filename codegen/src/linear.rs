@@ -48,7 +48,8 @@ pub fn cost(graph: &Graph, outputs: &[NodeId]) -> usize {
         .iter()
         .zip(&usage.reachable)
         .filter(|(node, &reachable)| {
-            reachable && matches!(node, Node::Add(..) | Node::Sub(..) | Node::Mul(..))
+            reachable
+                && matches!(node, Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Div(..))
         })
         .count()
 }
@@ -168,6 +169,7 @@ impl Rebuild<'_> {
             Node::Sin(a) => self.new.sin_cos(self.get(a)).0,
             Node::Cos(a) => self.new.sin_cos(self.get(a)).1,
             Node::Sign(a) => self.new.sign(self.get(a)),
+            Node::Div(a, b) => self.new.div(self.get(a), self.get(b)),
             Node::Mul(a, b) if !is_linear(self.old, id) => self.new.mul(self.get(a), self.get(b)),
             _ => {
                 let mut form = Form::default();
@@ -654,6 +656,7 @@ mod tests {
             Input::Position => 0.3 + i as f64,
             Input::Velocity => -1.7 + 0.5 * i as f64,
             Input::Acceleration => 2.1 - i as f64,
+            Input::Torque => 0.9 + i as f64,
         })
     }
 

@@ -8,19 +8,17 @@ pub struct OpCounts {
     pub add: usize,
     /// multiplications
     pub mul: usize,
-    /// divisions (none yet: no generated function divides)
+    /// divisions (the pivots of the forward dynamics' factorisation)
     pub div: usize,
     /// `sin_cos` calls (one sine and one cosine each)
     pub trig: usize,
-    /// square roots (none yet)
-    pub sqrt: usize,
     /// negations (a sign flip; not counted in `total`)
     pub neg: usize,
 }
 
 impl OpCounts {
-    /// `add + mul + div + trig + sqrt`.
+    /// `add + mul + div + trig`.
     pub fn total(&self) -> usize {
-        self.add + self.mul + self.div + self.trig + self.sqrt
+        self.add + self.mul + self.div + self.trig
     }
 }

@@ -18,7 +18,9 @@ use crate::expr::{trace, trace_onto, Graph, Input, NodeId, Sym};
 use robodyn_core::base_parameters;
 use robodyn_core::body::{BodyChain, BodyModel};
 use robodyn_core::crba::{self, CrbaWork};
+use robodyn_core::dual::Dual;
 use robodyn_core::dynamics::friction_torque;
+use robodyn_core::forward_dynamics::{self, ForwardWork};
 use robodyn_core::gravity::{self, GravityWork};
 use robodyn_core::kinematics;
 use robodyn_core::nalgebra::Vector6;
@@ -48,6 +50,12 @@ pub enum Function {
     Gravity,
     /// `viscous * qd + coulomb * sign(qd)`
     Friction,
+    /// `qdd = M^-1 (tau - V - G - friction)`
+    ForwardDynamics,
+    /// `M(q)^-1`, row-major
+    MassMatrixInverse,
+    /// `d tau / d q` then `d tau / d qd`, each row-major
+    InverseDynamicsDerivatives,
     /// the tool frame in the world: its rotation row-major, then its translation
     ToolPose,
     /// the tool Jacobian, `6 x N` row-major
@@ -107,6 +115,31 @@ pub fn trace_function(chain: &BodyChain, function: Function) -> Traced {
             let (graph, friction) = trace(|| friction(bodies, &variables(Input::Velocity, n)));
             Traced { graph, outputs: friction.into_iter().map(|s| s.0).collect() }
         }
+        Function::ForwardDynamics => rigid_body(bodies, |bodies, q| {
+            let (qd, tau) = (variables(Input::Velocity, n), variables(Input::Torque, n));
+            let mut scratch = ForwardScratch::new(n);
+            let mut qdd = vec![Sym::zero(); n];
+            forward_dynamics::forward_dynamics(
+                bodies,
+                gravity,
+                q,
+                &qd,
+                &tau,
+                &mut scratch.work(),
+                &mut qdd,
+            );
+            qdd
+        }),
+        Function::MassMatrixInverse => rigid_body(bodies, |bodies, q| {
+            let mut scratch = ForwardScratch::new(n);
+            let mut inverse = vec![Sym::zero(); n * n];
+            forward_dynamics::mass_matrix_inverse(bodies, q, &mut scratch.work(), &mut inverse);
+            inverse
+        }),
+        Function::InverseDynamicsDerivatives => rigid_body(bodies, |bodies, q| {
+            let (qd, qdd) = (variables(Input::Velocity, n), variables(Input::Acceleration, n));
+            derivatives(bodies, gravity, q, &qd, &qdd)
+        }),
         Function::ToolPose => tool_kinematics(chain, |_, _, tool| {
             // Row by row: the transpose's entries in nalgebra's column order.
             let rows = tool.rotation.transpose();
@@ -163,6 +196,85 @@ fn rigid_body(
     // Sums collected across the whole trace, now that use counts are known.
     let (graph, outputs) = crate::linear::optimize(graph, outputs);
     Traced { graph, outputs }
+}
+
+/// Scratch space for [`forward_dynamics`] on [`Sym`].
+struct ForwardScratch {
+    rnea: Vec<RneaWork<Sym>>,
+    crba: Vec<CrbaWork<Sym>>,
+    mass: Vec<Sym>,
+    reciprocals: Vec<Sym>,
+}
+
+impl ForwardScratch {
+    fn new(n: usize) -> Self {
+        ForwardScratch {
+            rnea: vec![RneaWork::new(); n],
+            crba: vec![CrbaWork::new(); n],
+            mass: vec![Sym::zero(); n * n],
+            reciprocals: vec![Sym::zero(); n],
+        }
+    }
+
+    fn work(&mut self) -> ForwardWork<'_, Sym> {
+        ForwardWork {
+            rnea: &mut self.rnea,
+            crba: &mut self.crba,
+            mass: &mut self.mass,
+            reciprocals: &mut self.reciprocals,
+        }
+    }
+}
+
+/// `d tau / d q` then `d tau / d qd` (each `n x n`, row-major) of the full
+/// inverse dynamics: forward-mode differentiation through the same
+/// Newton–Euler on dual numbers, one direction per pass ([`Dual`] of one
+/// tangent), every pass traced onto the same graph (so the value parts are
+/// one set of nodes).
+fn derivatives(
+    bodies: &[BodyModel],
+    gravity: [f64; 3],
+    q: &[Sym],
+    qd: &[Sym],
+    qdd: &[Sym],
+) -> Vec<Sym> {
+    let n = bodies.len();
+    let lift = |v: &[Sym], seed: Option<usize>| -> Vec<Dual<Sym, 1>> {
+        v.iter()
+            .enumerate()
+            .map(
+                |(k, &x)| {
+                    if seed == Some(k) {
+                        Dual::variable(x, 0)
+                    } else {
+                        Dual::constant_value(x)
+                    }
+                },
+            )
+            .collect()
+    };
+    let mut out = vec![Sym::zero(); 2 * n * n];
+    for (matrix, by_velocity) in [(0, false), (1, true)] {
+        for j in 0..n {
+            let (q, qd) = if by_velocity {
+                (lift(q, None), lift(qd, Some(j)))
+            } else {
+                (lift(q, Some(j)), lift(qd, None))
+            };
+            let qdd = lift(qdd, None);
+            let terms = Terms { qd: Some(&qd[..]), qdd: Some(&qdd[..]), gravity: Some(gravity) };
+            let mut work = vec![RneaWork::<Dual<Sym, 1>>::new(); n];
+            let mut tau = vec![Dual::<Sym, 1>::zero(); n];
+            rnea::rnea(bodies, &q, terms, &mut work, &mut tau);
+            for (i, (tau, body)) in tau.iter().zip(bodies).enumerate() {
+                let with_friction = *tau + friction_torque(body.viscous, body.coulomb, qd[i]);
+                if let Some(entry) = out.get_mut(matrix * n * n + i * n + j) {
+                    *entry = with_friction.tangent[0];
+                }
+            }
+        }
+    }
+    out
 }
 
 /// `tau` of Newton–Euler with the given terms.

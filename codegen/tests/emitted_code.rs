@@ -41,7 +41,7 @@ fn frictions() -> Robot {
 
 /// Additions, multiplications and `sin_cos` lanes written in a function's
 /// code (unformatted: binary operators between spaces, one statement a line).
-fn written_operations(code: &str) -> (usize, usize, usize) {
+fn written_operations(code: &str) -> (usize, usize, usize, usize) {
     let body: Vec<&str> = code
         .lines()
         .map(str::trim)
@@ -60,7 +60,7 @@ fn written_operations(code: &str) -> (usize, usize, usize) {
             angles += arguments.split(", ").count();
         }
     }
-    (additions, count(" * "), angles)
+    (additions, count(" * "), count(" / "), angles)
 }
 
 #[test]
@@ -74,9 +74,14 @@ fn counts_are_the_operations_written() {
         );
         for f in &generated.functions {
             let c = f.counts;
-            let (add, mul, trig) = written_operations(&f.code);
-            assert_eq!((c.add, c.mul, c.trig), (add, mul, trig), "{file}: {}", f.name);
-            let stated = format!("/// {} additions, {} multiplications,", c.add, c.mul);
+            let (add, mul, div, trig) = written_operations(&f.code);
+            assert_eq!((c.add, c.mul, c.div, c.trig), (add, mul, div, trig), "{file}: {}", f.name);
+            let divisions = match c.div {
+                0 => String::new(),
+                1 => " 1 division,".to_string(),
+                d => format!(" {d} divisions,"),
+            };
+            let stated = format!("/// {} additions, {} multiplications,{divisions}", c.add, c.mul);
             assert!(f.code.contains(&stated), "{file}: {} states other counts", f.name);
         }
     }

@@ -7,7 +7,9 @@ use robodyn_codegen::trace::{trace_function, Function};
 use robodyn_core::body::build_bodies;
 use robodyn_core::body::BodyChain;
 use robodyn_core::crba::{self, CrbaWork};
+use robodyn_core::dual::Dual;
 use robodyn_core::dynamics::friction_torque;
+use robodyn_core::forward_dynamics::{self, ForwardWork};
 use robodyn_core::kinematics;
 use robodyn_core::model::{Convention, Friction, Inertia, Joint, JointType, Link, Motor, Pose};
 use robodyn_core::nalgebra::Rotation3;
@@ -105,10 +107,18 @@ proptest! {
         let q: Vec<f64> = (0..n).map(|i| seeds[0][i % 3] * (i as f64 + 1.0).sin()).collect();
         let qd: Vec<f64> = (0..n).map(|i| seeds[1][i % 3] + 0.1 * i as f64).collect();
         let qdd: Vec<f64> = (0..n).map(|i| seeds[2][i % 3] - 0.2 * i as f64).collect();
+        // The torques of (q, qd, qdd), for the forward dynamics to invert.
+        let tau_of_state: Vec<f64> = {
+            let mut work = vec![RneaWork::<f64>::new(); n];
+            let mut tau = vec![0.0; n];
+            rnea::rnea(&bodies, &q, Terms { qd: Some(&qd), qdd: Some(&qdd), gravity: Some(gravity) }, &mut work, &mut tau);
+            tau.iter().zip(&bodies).zip(&qd).map(|((t, b), &v)| t + friction_torque(b.viscous, b.coulomb, v)).collect()
+        };
         let input = |which: Input, i: usize| match which {
             Input::Position => q[i],
             Input::Velocity => qd[i],
             Input::Acceleration => qdd[i],
+            Input::Torque => tau_of_state[i],
         };
 
         let numeric = |terms: Terms<'_, f64>| {
@@ -129,7 +139,34 @@ proptest! {
         kinematics::jacobian(&bodies, &frames, &tool_frame.translation, &mut columns);
         let jacobian: Vec<f64> = (0..6).flat_map(|r| columns.iter().map(move |c| c[r])).collect();
         let bias = kinematics::bias_acceleration(&bodies, &frames, &tool_frame.translation, &qd);
+        // M^-1 numerically, and the derivatives by dual numbers on f64.
+        let inverse = {
+            let mut rnea_work = vec![RneaWork::<f64>::new(); n];
+            let mut crba_work = vec![CrbaWork::<f64>::new(); n];
+            let (mut mass, mut reciprocals, mut inverse) = (vec![0.0; n * n], vec![0.0; n], vec![0.0; n * n]);
+            let mut work = ForwardWork { rnea: &mut rnea_work, crba: &mut crba_work, mass: &mut mass, reciprocals: &mut reciprocals };
+            forward_dynamics::mass_matrix_inverse(&bodies, &q, &mut work, &mut inverse);
+            inverse
+        };
+        let mut derivatives = vec![0.0; 2 * n * n];
+        for (matrix, by_velocity) in [(0, false), (1, true)] {
+            for j in 0..n {
+                let lift = |v: &[f64], seeded: bool| -> Vec<Dual<f64, 1>> {
+                    v.iter().enumerate().map(|(k, &x)| if seeded && k == j { Dual::variable(x, 0) } else { Dual::constant_value(x) }).collect()
+                };
+                let (dq, dqd, dqdd) = (lift(&q, !by_velocity), lift(&qd, by_velocity), lift(&qdd, false));
+                let mut work = vec![RneaWork::<Dual<f64, 1>>::new(); n];
+                let mut tau = vec![Dual::<f64, 1>::constant_value(0.0); n];
+                rnea::rnea(&bodies, &dq, Terms { qd: Some(&dqd), qdd: Some(&dqdd), gravity: Some(gravity) }, &mut work, &mut tau);
+                for (i, (t, b)) in tau.iter().zip(&bodies).enumerate() {
+                    derivatives[matrix * n * n + i * n + j] = (*t + friction_torque(b.viscous, b.coulomb, dqd[i])).tangent[0];
+                }
+            }
+        }
         let cases = [
+            (Function::ForwardDynamics, qdd.clone()),
+            (Function::MassMatrixInverse, inverse),
+            (Function::InverseDynamicsDerivatives, derivatives),
             (Function::InverseDynamics, rigid.iter().zip(&friction).map(|(r, f)| r + f).collect()),
             (Function::Coriolis, numeric(Terms { qd: Some(&qd), qdd: None, gravity: None })),
             (Function::Gravity, numeric(Terms { qd: None, qdd: None, gravity: Some(gravity) })),
@@ -149,7 +186,14 @@ proptest! {
             let got = traced.graph.evaluate(&traced.outputs, input);
             prop_assert_eq!(got.len(), expected.len());
             for (g, e) in got.iter().zip(&expected) {
-                prop_assert!(close(g, e, 1e-10), "{:?}: graph {} vs solver {}", function, g, e);
+                // The forward dynamics and the inverse go through the
+                // factorisation of M, whose condition number a random robot
+                // with small inertias can make large.
+                let tol = match function {
+                    Function::ForwardDynamics | Function::MassMatrixInverse => 1e-7,
+                    _ => 1e-10,
+                };
+                prop_assert!(close(g, e, tol), "{:?}: graph {} vs solver {}", function, g, e);
             }
         }
     }

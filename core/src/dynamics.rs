@@ -2,6 +2,8 @@
 
 use crate::body::BodyModel;
 use crate::crba::{self, CrbaWork};
+use crate::dual::Dual;
+use crate::forward_dynamics::{self, ForwardWork};
 use crate::gravity::{self, GravityWork};
 use crate::rnea::{self, RneaWork, Terms};
 use crate::{Real, Scalar};
@@ -33,6 +35,27 @@ pub trait Dynamics<const N: usize, S: Real = f64> {
     fn gravity(&self, q: &SVector<S, N>) -> SVector<S, N>;
     /// viscous * qd + coulomb * sign(qd), sign(0) = 0
     fn friction(&self, qd: &SVector<S, N>) -> SVector<S, N>;
+    /// `qdd = M(q)^-1 (tau - V(q, qd) - G(q) - friction(qd))`: the joint
+    /// accelerations torques `tau` produce (reflected motor inertia in `M`;
+    /// [`crate::forward_dynamics`]). `M` must be positive definite.
+    fn forward_dynamics(
+        &self,
+        q: &SVector<S, N>,
+        qd: &SVector<S, N>,
+        tau: &SVector<S, N>,
+    ) -> SVector<S, N>;
+    /// `M(q)^-1`, full and symmetric.
+    fn mass_matrix_inverse(&self, q: &SVector<S, N>) -> SMatrix<S, N, N>;
+    /// `(d tau / d q, d tau / d qd)` of [`Dynamics::inverse_dynamics`],
+    /// entry `(i, j)` the derivative of `tau_i` by `q_j` (by `qd_j`).
+    /// Friction adds `viscous` on the diagonal of `d tau / d qd`; the
+    /// derivative of `sign(qd)` is taken as 0. (`d tau / d qdd` is `M(q)`.)
+    fn inverse_dynamics_derivatives(
+        &self,
+        q: &SVector<S, N>,
+        qd: &SVector<S, N>,
+        qdd: &SVector<S, N>,
+    ) -> (SMatrix<S, N, N>, SMatrix<S, N, N>);
 }
 
 /// A robot file with another number of joints than the solver was built for.
@@ -96,16 +119,15 @@ impl<const N: usize> NewtonEuler<N> {
         self.gravity
     }
 
-    fn run<S: Real>(&self, q: &SVector<S, N>, terms: Terms<'_, S>) -> SVector<S, N> {
+    fn run<S: Scalar>(&self, q: &SVector<S, N>, terms: Terms<'_, S>) -> SVector<S, N> {
         let mut work = [RneaWork::<S>::new(); N];
         let mut tau = SVector::<S, N>::zeros();
         rnea::rnea(&self.bodies, q.as_slice(), terms, &mut work, tau.as_mut_slice());
         tau
     }
-}
 
-impl<const N: usize, S: Real> Dynamics<N, S> for NewtonEuler<N> {
-    fn inverse_dynamics(
+    /// `M qdd + V + G + friction` on any scalar (numbers, dual numbers).
+    fn full_inverse_dynamics<S: Scalar>(
         &self,
         q: &SVector<S, N>,
         qd: &SVector<S, N>,
@@ -121,6 +143,17 @@ impl<const N: usize, S: Real> Dynamics<N, S> for NewtonEuler<N> {
             *tau_i += friction_torque(body.viscous, body.coulomb, qd_i);
         }
         tau
+    }
+}
+
+impl<const N: usize, S: Real> Dynamics<N, S> for NewtonEuler<N> {
+    fn inverse_dynamics(
+        &self,
+        q: &SVector<S, N>,
+        qd: &SVector<S, N>,
+        qdd: &SVector<S, N>,
+    ) -> SVector<S, N> {
+        self.full_inverse_dynamics(q, qd, qdd)
     }
 
     fn mass_matrix(&self, q: &SVector<S, N>) -> SMatrix<S, N, N> {
@@ -154,6 +187,83 @@ impl<const N: usize, S: Real> Dynamics<N, S> for NewtonEuler<N> {
             *tau_i = friction_torque(body.viscous, body.coulomb, *tau_i);
         }
         tau
+    }
+
+    fn forward_dynamics(
+        &self,
+        q: &SVector<S, N>,
+        qd: &SVector<S, N>,
+        tau: &SVector<S, N>,
+    ) -> SVector<S, N> {
+        let (mut rnea, mut crba) = ([RneaWork::<S>::new(); N], [CrbaWork::<S>::new(); N]);
+        let (mut mass, mut reciprocals) = (SMatrix::<S, N, N>::zeros(), SVector::<S, N>::zeros());
+        let mut work = ForwardWork {
+            rnea: &mut rnea,
+            crba: &mut crba,
+            mass: mass.as_mut_slice(),
+            reciprocals: reciprocals.as_mut_slice(),
+        };
+        let mut qdd = SVector::<S, N>::zeros();
+        forward_dynamics::forward_dynamics(
+            &self.bodies,
+            self.gravity,
+            q.as_slice(),
+            qd.as_slice(),
+            tau.as_slice(),
+            &mut work,
+            qdd.as_mut_slice(),
+        );
+        qdd
+    }
+
+    fn mass_matrix_inverse(&self, q: &SVector<S, N>) -> SMatrix<S, N, N> {
+        let (mut rnea, mut crba) = ([RneaWork::<S>::new(); N], [CrbaWork::<S>::new(); N]);
+        let (mut mass, mut reciprocals) = (SMatrix::<S, N, N>::zeros(), SVector::<S, N>::zeros());
+        let mut work = ForwardWork {
+            rnea: &mut rnea,
+            crba: &mut crba,
+            mass: mass.as_mut_slice(),
+            reciprocals: reciprocals.as_mut_slice(),
+        };
+        let mut inverse = SMatrix::<S, N, N>::zeros();
+        forward_dynamics::mass_matrix_inverse(
+            &self.bodies,
+            q.as_slice(),
+            &mut work,
+            inverse.as_mut_slice(),
+        );
+        inverse
+    }
+
+    /// One Newton–Euler pass on dual numbers per matrix ([`Dual`]): `q`
+    /// (then `qd`) seeded with the unit directions, every torque's tangent
+    /// its row of derivatives.
+    fn inverse_dynamics_derivatives(
+        &self,
+        q: &SVector<S, N>,
+        qd: &SVector<S, N>,
+        qdd: &SVector<S, N>,
+    ) -> (SMatrix<S, N, N>, SMatrix<S, N, N>) {
+        let lift = |v: &SVector<S, N>| v.map(Dual::<S, N>::constant_value);
+        let seeded = |v: &SVector<S, N>| {
+            let mut dual = lift(v);
+            for (k, x) in dual.iter_mut().enumerate() {
+                *x = Dual::variable(x.value, k);
+            }
+            dual
+        };
+        let rows = |tau: SVector<Dual<S, N>, N>| {
+            let mut m = SMatrix::<S, N, N>::zeros();
+            for (mut row, tau_i) in m.row_iter_mut().zip(tau.iter()) {
+                for (entry, &derivative) in row.iter_mut().zip(&tau_i.tangent) {
+                    *entry = derivative;
+                }
+            }
+            m
+        };
+        let by_q = self.full_inverse_dynamics(&seeded(q), &lift(qd), &lift(qdd));
+        let by_qd = self.full_inverse_dynamics(&lift(q), &seeded(qd), &lift(qdd));
+        (rows(by_q), rows(by_qd))
     }
 }
 

@@ -12,7 +12,7 @@
 
 use crate::{Real, Scalar};
 use core::fmt;
-use core::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 use nalgebra::SMatrix;
 use num_traits::{One, Zero};
 
@@ -73,6 +73,21 @@ macro_rules! lanes {
             #[inline(always)]
             fn mul(self, o: Self) -> Self {
                 $name(self.0 * o.0)
+            }
+        }
+
+        impl Div for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn div(self, o: Self) -> Self {
+                $name(self.0 / o.0)
+            }
+        }
+
+        impl DivAssign for $name {
+            #[inline(always)]
+            fn div_assign(&mut self, o: Self) {
+                *self = *self / o;
             }
         }
 

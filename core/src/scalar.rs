@@ -13,20 +13,24 @@
 //! scalar are nalgebra's `Vector3<S>` and `Matrix3<S>`: no second matrix
 //! library beside it.
 
-use core::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 use num_traits::{One, Zero};
 
-/// A number the dynamics algorithms can compute with.
+/// A number the dynamics algorithms can compute with. Division is for the
+/// forward dynamics (a factorisation of the mass matrix); the inverse
+/// dynamics never divide.
 pub trait Scalar:
     nalgebra::Scalar
     + Copy
     + Add<Output = Self>
     + Sub<Output = Self>
     + Mul<Output = Self>
+    + Div<Output = Self>
     + Neg<Output = Self>
     + AddAssign
     + SubAssign
     + MulAssign
+    + DivAssign
     + Zero
     + One
 {

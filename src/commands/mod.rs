@@ -181,26 +181,25 @@ pub fn generate(
                 map.insert(
                     f.name.to_string(),
                     json!({"add": c.add, "mul": c.mul, "div": c.div, "trig": c.trig,
-                           "sqrt": c.sqrt, "neg": c.neg, "total": c.total()}),
+                           "neg": c.neg, "total": c.total()}),
                 );
             }
             serde_json::to_string_pretty(&Value::Object(map)).map_err(|e| e.to_string())? + "\n"
         } else {
             let mut out = format!(
-                "{} ({} joints, {written})\n{:<18} {:>6} {:>6} {:>4} {:>5} {:>5} {:>6}\n",
-                robot.name, generated.dof, "function", "add", "mul", "div", "trig", "sqrt", "total"
+                "{} ({} joints, {written})\n{:<28} {:>6} {:>6} {:>4} {:>5} {:>6}\n",
+                robot.name, generated.dof, "function", "add", "mul", "div", "trig", "total"
             );
             for f in &generated.functions {
                 let c = f.counts;
                 let _ = writeln!(
                     out,
-                    "{:<18} {:>6} {:>6} {:>4} {:>5} {:>5} {:>6}",
+                    "{:<28} {:>6} {:>6} {:>4} {:>5} {:>6}",
                     f.name,
                     c.add,
                     c.mul,
                     c.div,
                     c.trig,
-                    c.sqrt,
                     c.total()
                 );
             }
