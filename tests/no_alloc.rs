@@ -47,7 +47,7 @@ struct Puma560;
 #[robodyn::robot_dynamics("robots/chain12.yaml")]
 struct Chain12;
 
-/// Calls all five functions and returns how many allocations they made.
+/// Calls every dynamics function and returns how many allocations they made.
 fn count<const N: usize>(robot: &impl Dynamics<N>) -> usize {
     let q = SVector::<f64, N>::repeat(0.4);
     let qd = SVector::<f64, N>::repeat(-0.7);
@@ -60,6 +60,10 @@ fn count<const N: usize>(robot: &impl Dynamics<N>) -> usize {
         sum += std::hint::black_box(robot.coriolis(&q, &qd)).sum();
         sum += std::hint::black_box(robot.gravity(&q)).sum();
         sum += std::hint::black_box(robot.friction(&qd)).sum();
+        sum += std::hint::black_box(robot.forward_dynamics(&q, &qd, &qdd)).sum();
+        sum += std::hint::black_box(robot.mass_matrix_inverse(&q)).sum();
+        let (by_q, by_qd) = robot.inverse_dynamics_derivatives(&q, &qd, &qdd);
+        sum += std::hint::black_box(by_q).sum() + std::hint::black_box(by_qd).sum();
     }
     let made = allocations() - before;
     assert!(sum.is_finite());

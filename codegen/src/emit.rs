@@ -95,7 +95,7 @@ pub fn emit_body(
         counts: OpCounts::default(),
         inputs: BTreeSet::new(),
     };
-    let mut statements = String::new();
+    let mut statements = Statements::default();
     let mut temporaries = 0usize;
     // The name each bound output node gets: its first entry's.
     let mut bound: Vec<Option<&str>> = vec![None; nodes.len()];
@@ -146,13 +146,13 @@ pub fn emit_body(
             Number::F64 => format!("{runtime}::__private::sin_cos_n"),
             Number::Generic(scalar) => format!("{scalar}::sin_cos_n"),
         };
-        let _ = writeln!(
-            statements,
+        let text = format!(
             "let ([{}], [{}]) = {function}([{}]);",
             sines.join(", "),
             cosines.join(", "),
             arguments.join(", ")
         );
+        statements.push(sines.iter().chain(&cosines).cloned().collect(), text);
         writer.counts.trig += angles.len();
         angles_written.extend(angles);
     }
@@ -172,8 +172,8 @@ pub fn emit_body(
                         Number::F64 => format!("{runtime}::__private::sin_cos"),
                         Number::Generic(scalar) => format!("{scalar}::sin_cos"),
                     };
-                    let _ =
-                        writeln!(statements, "let ({sine}, {cosine}) = {function}({argument});");
+                    let text = format!("let ({sine}, {cosine}) = {function}({argument});");
+                    statements.push(vec![sine, cosine], text);
                     writer.counts.trig += 1;
                 }
             }
@@ -192,7 +192,7 @@ pub fn emit_body(
                     None => continue,
                 };
                 let value = writer.expression(id as NodeId, Precedence::Sum).0;
-                let _ = writeln!(statements, "let {name} = {value};");
+                statements.push(vec![name.clone()], format!("let {name} = {value};"));
                 writer.name(id as NodeId, name);
             }
         }
@@ -201,7 +201,58 @@ pub fn emit_body(
     // Bound outputs are named by now, except those that are no operation
     // (a constant, an input, a sine), which are written as they are.
     let outputs = outputs.iter().map(|&out| writer.expression(out, Precedence::Sum).0).collect();
-    EmittedBody { statements, outputs, counts: writer.counts, inputs: writer.inputs }
+    EmittedBody {
+        statements: statements.text(),
+        outputs,
+        counts: writer.counts,
+        inputs: writer.inputs,
+    }
+}
+
+/// The `let` statements of a body, each with the names it binds.
+#[derive(Default)]
+struct Statements(Vec<(Vec<String>, String)>);
+
+/// Above this many statements, [`Statements::text`] groups them.
+const GROUP_ABOVE: usize = 256;
+/// Statements per group.
+const GROUP: usize = 128;
+
+impl Statements {
+    fn push(&mut self, names: Vec<String>, text: String) {
+        self.0.push((names, text));
+    }
+
+    /// The statements, one per line. Every `let` opens a scope that the
+    /// next one nests in (in the debug information too), and rustc's
+    /// debug-info pass recurses over that nesting: a function of thousands
+    /// of bindings overflows its stack. So a long body is written in groups
+    /// of [`GROUP`] statements, each a block that hands its names out as
+    /// one tuple (`let (x0, x1, ..) = { let x0 = ..; ..; (x0, x1, ..) };`),
+    /// which bounds the nesting at the number of groups plus [`GROUP`].
+    fn text(&self) -> String {
+        let mut out = String::new();
+        if self.0.len() <= GROUP_ABOVE {
+            for (_, text) in &self.0 {
+                let _ = writeln!(out, "{text}");
+            }
+            return out;
+        }
+        for group in self.0.chunks(GROUP) {
+            let names: Vec<&str> = group
+                .iter()
+                .flat_map(|(names, _)| names.iter().map(String::as_str))
+                .filter(|name| !name.starts_with('_'))
+                .collect();
+            let tuple = format!("({},)", names.join(", "));
+            let _ = writeln!(out, "let {tuple} = {{");
+            for (_, text) in group {
+                let _ = writeln!(out, "{text}");
+            }
+            let _ = writeln!(out, "{tuple}\n}};");
+        }
+        out
+    }
 }
 
 /// `s1`, `c1`: the name of the sine or cosine of `arg`, by [`angle_stem`].

@@ -27,7 +27,7 @@ mod seed_arm {
     include!(concat!(env!("OUT_DIR"), "/seed_arm.rs"));
 }
 
-/// The five dynamics functions on `S`, summed into lane 0 of the result.
+/// Every dynamics function on `S`, summed.
 fn exercise<const N: usize, S: Real, R: Dynamics<N, S>>(robot: &R) -> S {
     let q = black_box(SVector::<S, N>::repeat(S::constant(0.3)));
     let qd = black_box(SVector::<S, N>::repeat(S::constant(-0.2)));
@@ -37,11 +37,17 @@ fn exercise<const N: usize, S: Real, R: Dynamics<N, S>>(robot: &R) -> S {
     let coriolis = robot.coriolis(&q, &qd);
     let gravity = robot.gravity(&q);
     let friction = robot.friction(&qd);
+    let forward = robot.forward_dynamics(&q, &qd, &tau);
+    let inverse = robot.mass_matrix_inverse(&q);
+    let (by_q, by_qd) = robot.inverse_dynamics_derivatives(&q, &qd, &qdd);
     let mut total = S::constant(0.0);
     for x in tau.iter().chain(mass.iter()).chain(coriolis.iter()).chain(gravity.iter()) {
         total += *x;
     }
-    for x in friction.iter() {
+    for x in friction.iter().chain(forward.iter()).chain(inverse.iter()) {
+        total += *x;
+    }
+    for x in by_q.iter().chain(by_qd.iter()) {
         total += *x;
     }
     total
