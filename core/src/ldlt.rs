@@ -71,7 +71,7 @@ pub fn solve<S: Scalar>(ldl: &[S], reciprocals: &[S], n: usize, b: &mut [S]) {
         }
     }
     for (entry, &r) in b.iter_mut().zip(reciprocals).take(n) {
-        *entry = *entry * r;
+        *entry *= r;
     }
     for i in (0..n).rev() {
         let mut x = get(b, i);
