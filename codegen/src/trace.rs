@@ -266,10 +266,11 @@ fn derivatives(
             let mut work = vec![RneaWork::<Dual<Sym, 1>>::new(); n];
             let mut tau = vec![Dual::<Sym, 1>::zero(); n];
             rnea::rnea(bodies, &q, terms, &mut work, &mut tau);
-            for (i, (tau, body)) in tau.iter().zip(bodies).enumerate() {
-                let with_friction = *tau + friction_torque(body.viscous, body.coulomb, qd[i]);
+            for (i, ((tau, body), &qd)) in tau.iter().zip(bodies).zip(&qd).enumerate() {
+                let with_friction = *tau + friction_torque(body.viscous, body.coulomb, qd);
                 if let Some(entry) = out.get_mut(matrix * n * n + i * n + j) {
-                    *entry = with_friction.tangent[0];
+                    let [derivative] = with_friction.tangent;
+                    *entry = derivative;
                 }
             }
         }
