@@ -67,6 +67,13 @@ fn assert_matches_generic<T: runtime::Dynamics<6>>(robot: &T, what: &str) {
         assert_close(&robot.coriolis(&q, &qd), &generic.coriolis(&q, &qd), 1e-12, what);
         assert_close(&robot.gravity(&q), &generic.gravity(&q), 1e-12, what);
         assert_close(&robot.friction(&qd), &generic.friction(&qd), 1e-12, what);
+        let tau = generic.inverse_dynamics(&q, &qd, &qdd);
+        assert_close(&robot.forward_dynamics(&q, &qd, &tau), &qdd, 1e-9, what);
+        assert_close(&robot.mass_matrix_inverse(&q), &generic.mass_matrix_inverse(&q), 1e-9, what);
+        let (by_q, by_qd) = robot.inverse_dynamics_derivatives(&q, &qd, &qdd);
+        let (generic_q, generic_qd) = generic.inverse_dynamics_derivatives(&q, &qd, &qdd);
+        assert_close(&by_q, &generic_q, 1e-12, what);
+        assert_close(&by_qd, &generic_qd, 1e-12, what);
     }
 }
 

@@ -200,9 +200,10 @@ pub fn emit_body(
 
     // Bound outputs are named by now, except those that are no operation
     // (a constant, an input, a sine), which are written as they are.
-    let outputs = outputs.iter().map(|&out| writer.expression(out, Precedence::Sum).0).collect();
+    let outputs: Vec<String> =
+        outputs.iter().map(|&out| writer.expression(out, Precedence::Sum).0).collect();
     EmittedBody {
-        statements: statements.text(),
+        statements: statements.text(&outputs),
         outputs,
         counts: writer.counts,
         inputs: writer.inputs,
@@ -227,10 +228,11 @@ impl Statements {
     /// next one nests in (in the debug information too), and rustc's
     /// debug-info pass recurses over that nesting: a function of thousands
     /// of bindings overflows its stack. So a long body is written in groups
-    /// of [`GROUP`] statements, each a block that hands its names out as
-    /// one tuple (`let (x0, x1, ..) = { let x0 = ..; ..; (x0, x1, ..) };`),
-    /// which bounds the nesting at the number of groups plus [`GROUP`].
-    fn text(&self) -> String {
+    /// of [`GROUP`] statements, each a block that hands out, as one tuple,
+    /// the names that later groups or the `outputs` read (`let (x0, x7) = {
+    /// let x0 = ..; ..; (x0, x7) };`), which bounds the nesting at the number
+    /// of groups plus [`GROUP`].
+    fn text(&self, outputs: &[String]) -> String {
         let mut out = String::new();
         if self.0.len() <= GROUP_ABOVE {
             for (_, text) in &self.0 {
@@ -238,21 +240,30 @@ impl Statements {
             }
             return out;
         }
-        for group in self.0.chunks(GROUP) {
-            let names: Vec<&str> = group
-                .iter()
-                .flat_map(|(names, _)| names.iter().map(String::as_str))
-                .filter(|name| !name.starts_with('_'))
-                .collect();
+        // The identifiers read after each group, last group first.
+        let groups: Vec<&[(Vec<String>, String)]> = self.0.chunks(GROUP).collect();
+        let mut read_later: BTreeSet<&str> = outputs.iter().flat_map(|o| identifiers(o)).collect();
+        let mut exported: Vec<Vec<&str>> = Vec::with_capacity(groups.len());
+        for group in groups.iter().rev() {
+            let names = group.iter().flat_map(|(names, _)| names.iter().map(String::as_str));
+            exported.push(names.filter(|name| read_later.contains(name)).collect());
+            read_later.extend(group.iter().flat_map(|(_, text)| identifiers(text)));
+        }
+        for (group, names) in groups.iter().zip(exported.iter().rev()) {
             let tuple = format!("({},)", names.join(", "));
             let _ = writeln!(out, "let {tuple} = {{");
-            for (_, text) in group {
+            for (_, text) in group.iter() {
                 let _ = writeln!(out, "{text}");
             }
             let _ = writeln!(out, "{tuple}\n}};");
         }
         out
     }
+}
+
+/// The words of Rust code made of identifier characters.
+fn identifiers(code: &str) -> impl Iterator<Item = &str> {
+    code.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).filter(|w| !w.is_empty())
 }
 
 /// `s1`, `c1`: the name of the sine or cosine of `arg`, by [`angle_stem`].
