@@ -2,7 +2,7 @@
 
 use nalgebra::SVector;
 
-use super::{Profile, ProfileSpec, Quintic, TrajectoryError};
+use super::{check_duration, Profile, ProfileSpec, Quintic, TrajectoryError};
 
 /// Joint positions, velocities and accelerations at one end of a segment.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -65,9 +65,7 @@ impl<const N: usize> JointQuintic<N> {
         end: &JointState<N>,
         duration: f64,
     ) -> Result<Self, TrajectoryError> {
-        if !(duration.is_finite() && duration > 0.0) {
-            return Err(TrajectoryError::InvalidDuration { duration });
-        }
+        let duration = check_duration(duration)?;
         let mut joints = [Quintic::ZERO; N];
         let starts = start.q.iter().zip(start.qd.iter()).zip(start.qdd.iter());
         let ends = end.q.iter().zip(end.qd.iter()).zip(end.qdd.iter());

@@ -41,3 +41,25 @@ fn clamp_time(t: f64, duration: f64) -> f64 {
     // f64::max returns the other operand when one is NaN
     t.max(0.0).min(duration)
 }
+
+/// `value` if it is finite and positive, else the error `invalid` makes of
+/// it: the one check behind every duration, length, speed and acceleration
+/// of this module.
+#[inline]
+pub(crate) fn finite_positive(
+    value: f64,
+    invalid: impl FnOnce(f64) -> TrajectoryError,
+) -> Result<f64, TrajectoryError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(invalid(value))
+    }
+}
+
+/// A segment's or profile's duration, finite and positive, else
+/// [`TrajectoryError::InvalidDuration`].
+#[inline]
+pub(crate) fn check_duration(duration: f64) -> Result<f64, TrajectoryError> {
+    finite_positive(duration, |duration| TrajectoryError::InvalidDuration { duration })
+}

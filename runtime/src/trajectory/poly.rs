@@ -7,7 +7,7 @@
 //! given (`p(T)` is `p1`, not `p0 + (p1 - p0)` with rounding), and each half is
 //! evaluated where its expansion is best conditioned.
 
-use super::{clamp_time, TrajectoryError};
+use super::{check_duration, clamp_time, TrajectoryError};
 
 /// Position, velocity, acceleration and jerk of a scalar polynomial at one time.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -124,12 +124,46 @@ fn quadratic_roots(a: f64, b: f64, c: f64) -> [Option<f64>; 2] {
     [Some(q / a), Some(c / q)]
 }
 
-fn check_duration(duration: f64) -> Result<f64, TrajectoryError> {
-    if duration.is_finite() && duration > 0.0 {
-        Ok(duration)
-    } else {
-        Err(TrajectoryError::InvalidDuration { duration })
-    }
+/// The evaluation methods of a public segment type wrapping a `Poly`
+/// (`Cubic`, `Quintic`): the same pass-throughs for each, written once;
+/// the two doc strings that differ are given.
+macro_rules! segment_evaluation {
+    (jerk: $jerk_doc:literal, max_abs_acceleration: $max_doc:literal $(,)?) => {
+        /// Duration `T`, s.
+        pub fn duration(&self) -> f64 {
+            self.0.duration
+        }
+
+        /// Position, velocity, acceleration and jerk at local time `t` (clamped).
+        pub fn sample(&self, t: f64) -> ScalarSample {
+            self.0.sample(t)
+        }
+
+        /// p(t)
+        pub fn position(&self, t: f64) -> f64 {
+            self.sample(t).position
+        }
+
+        /// p'(t)
+        pub fn velocity(&self, t: f64) -> f64 {
+            self.sample(t).velocity
+        }
+
+        /// p''(t)
+        pub fn acceleration(&self, t: f64) -> f64 {
+            self.sample(t).acceleration
+        }
+
+        #[doc = $jerk_doc]
+        pub fn jerk(&self, t: f64) -> f64 {
+            self.sample(t).jerk
+        }
+
+        #[doc = $max_doc]
+        pub fn max_abs_acceleration(&self) -> f64 {
+            self.0.max_abs_acceleration()
+        }
+    };
 }
 
 fn check_finite(what: &'static str, value: f64) -> Result<(), TrajectoryError> {
@@ -182,39 +216,9 @@ impl Cubic {
         .map(Cubic)
     }
 
-    /// Duration `T`, s.
-    pub fn duration(&self) -> f64 {
-        self.0.duration
-    }
-
-    /// Position, velocity, acceleration and jerk at local time `t` (clamped).
-    pub fn sample(&self, t: f64) -> ScalarSample {
-        self.0.sample(t)
-    }
-
-    /// p(t)
-    pub fn position(&self, t: f64) -> f64 {
-        self.sample(t).position
-    }
-
-    /// p'(t)
-    pub fn velocity(&self, t: f64) -> f64 {
-        self.sample(t).velocity
-    }
-
-    /// p''(t)
-    pub fn acceleration(&self, t: f64) -> f64 {
-        self.sample(t).acceleration
-    }
-
-    /// p'''(t), constant
-    pub fn jerk(&self, t: f64) -> f64 {
-        self.sample(t).jerk
-    }
-
-    /// Largest |p''| on `[0, T]` (at an end: the acceleration is linear).
-    pub fn max_abs_acceleration(&self) -> f64 {
-        self.0.max_abs_acceleration()
+    segment_evaluation! {
+        jerk: " p'''(t), constant",
+        max_abs_acceleration: " Largest |p''| on `[0, T]` (at an end: the acceleration is linear).",
     }
 }
 
@@ -280,40 +284,10 @@ impl Quintic {
         Self::new(p0, 0.0, 0.0, p1, 0.0, 0.0, duration)
     }
 
-    /// Duration `T`, s.
-    pub fn duration(&self) -> f64 {
-        self.0.duration
-    }
-
-    /// Position, velocity, acceleration and jerk at local time `t` (clamped).
-    pub fn sample(&self, t: f64) -> ScalarSample {
-        self.0.sample(t)
-    }
-
-    /// p(t)
-    pub fn position(&self, t: f64) -> f64 {
-        self.sample(t).position
-    }
-
-    /// p'(t)
-    pub fn velocity(&self, t: f64) -> f64 {
-        self.sample(t).velocity
-    }
-
-    /// p''(t)
-    pub fn acceleration(&self, t: f64) -> f64 {
-        self.sample(t).acceleration
-    }
-
-    /// p'''(t)
-    pub fn jerk(&self, t: f64) -> f64 {
-        self.sample(t).jerk
-    }
-
-    /// Largest |p''| on `[0, T]`, exactly: at an end or at a root of the
-    /// (quadratic) jerk.
-    pub fn max_abs_acceleration(&self) -> f64 {
-        self.0.max_abs_acceleration()
+    segment_evaluation! {
+        jerk: " p'''(t)",
+        max_abs_acceleration: " Largest |p''| on `[0, T]`, exactly: at an end or at a root of \
+                               the (quadratic) jerk.",
     }
 }
 

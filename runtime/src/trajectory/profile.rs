@@ -49,7 +49,7 @@
 //! in `(0, T/2]`: `L/T < v <= 2 L/T`, and `a = v/ta`.
 
 use super::poly::Quintic;
-use super::{clamp_time, ProfileKind, TrajectoryError};
+use super::{check_duration, clamp_time, finite_positive, ProfileKind, TrajectoryError};
 
 /// Relative slack on the feasibility limits, so that a limit computed with
 /// rounding (`5.0 / 3.0 * L / T`) is still accepted. A speed within the slack
@@ -169,27 +169,11 @@ impl ProfileSpec {
 }
 
 fn check_length(length: f64) -> Result<f64, TrajectoryError> {
-    if length.is_finite() && length > 0.0 {
-        Ok(length)
-    } else {
-        Err(TrajectoryError::InvalidLength { length })
-    }
-}
-
-fn check_duration(duration: f64) -> Result<f64, TrajectoryError> {
-    if duration.is_finite() && duration > 0.0 {
-        Ok(duration)
-    } else {
-        Err(TrajectoryError::InvalidDuration { duration })
-    }
+    finite_positive(length, |length| TrajectoryError::InvalidLength { length })
 }
 
 fn check_positive_speed(speed: f64) -> Result<f64, TrajectoryError> {
-    if speed.is_finite() && speed > 0.0 {
-        Ok(speed)
-    } else {
-        Err(TrajectoryError::InvalidSpeed { speed })
-    }
+    finite_positive(speed, |speed| TrajectoryError::InvalidSpeed { speed })
 }
 
 fn finite_or_overflow(x: f64) -> Result<f64, TrajectoryError> {
@@ -314,10 +298,9 @@ impl Profile {
     ) -> Result<Self, TrajectoryError> {
         let length = check_length(length)?;
         let v = check_positive_speed(peak_speed)?;
-        let a = peak_acceleration;
-        if !(a.is_finite() && a > 0.0) {
-            return Err(TrajectoryError::InvalidAcceleration { acceleration: a });
-        }
+        let a = finite_positive(peak_acceleration, |acceleration| {
+            TrajectoryError::InvalidAcceleration { acceleration }
+        })?;
         if v * v > a * length * (1.0 + SLACK) {
             return Err(TrajectoryError::PeakSpeedUnreachable {
                 length,
