@@ -152,6 +152,23 @@ fn no_rotation_rotation_by_pi_and_near_pi() {
     }
 }
 
+/// The line takes `R_iᵀ R_f` with nalgebra's `tr_mul`, relying on it to give
+/// an exactly symmetric `Rᵀ R`: then equal orientations turn by exactly 0
+/// (no spurious axis from rounding) and equal poses are no motion.
+#[test]
+fn equal_orientations_turn_by_exactly_zero() {
+    let mut rng = Rng::new(41);
+    let spec = ProfileSpec::Quintic { duration: 1.0 };
+    for _ in 0..2000 {
+        let r = rng.rotation();
+        let p = rng.vector::<3>(1.0);
+        let line = CartesianLine::new(p, r, p + rng.vector::<3>(1.0), r, spec).unwrap();
+        assert_eq!(line.angle(), 0.0, "{r}");
+        assert_eq!(line.axis(), Vector3::z_axis());
+        assert_eq!(CartesianLine::new(p, r, p, r, spec), Err(TrajectoryError::NoMotion));
+    }
+}
+
 #[test]
 fn the_scenario_line() {
     // [500, -500, 500] mm to [500, 500, 500] mm in 7.29 s, 0.27 m/s peak, tool down

@@ -66,17 +66,9 @@ impl CartesianSample {
 /// `sample` clamps `t` into `[0, T]` (NaN counts as 0).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CartesianLine {
-    start_position: Vector3<f64>,
-    start_rotation: Rotation3<f64>,
-    end_position: Vector3<f64>,
-    end_rotation: Rotation3<f64>,
-    /// `p_f - p_i`
-    delta: Vector3<f64>,
-    /// axis in the start tool frame
-    axis: Unit<Vector3<f64>>,
+    geometry: Geometry,
     /// `R_i k`
     axis_world: Unit<Vector3<f64>>,
-    angle: f64,
     profile: Profile,
 }
 
@@ -98,12 +90,6 @@ fn check_rotation(pose: Endpoint, r: &Rotation3<f64>) -> Result<(), TrajectoryEr
         return Err(TrajectoryError::NotARotation { pose, deviation });
     }
     Ok(())
-}
-
-/// `aᵀ b` with `(aᵀ b)_ij = Σ_k a_ki b_kj` summed in one fixed order, so that
-/// `aᵀ a` comes out exactly symmetric (and a zero rotation exactly zero).
-fn tr_mul(a: &Matrix3<f64>, b: &Matrix3<f64>) -> Matrix3<f64> {
-    Matrix3::from_fn(|i, j| a[(0, i)] * b[(0, j)] + a[(1, i)] * b[(1, j)] + a[(2, i)] * b[(2, j)])
 }
 
 impl CartesianLine {
@@ -165,16 +151,16 @@ impl CartesianLine {
 
     /// Pose, velocities and accelerations at time `t` (clamped into `[0, T]`).
     pub fn sample(&self, t: f64) -> CartesianSample {
-        let ps = self.profile.sample(t);
-        let l = self.profile.length();
-        let (sigma, sigma_dot, sigma_ddot) = (ps.s / l, ps.s_dot / l, ps.s_ddot / l);
+        let g = &self.geometry;
+        let progress = self.profile.progress(t);
+        let (position, velocity, acceleration) = progress.along(&g.start_position, &g.delta);
         CartesianSample {
-            position: self.start_position + self.delta * sigma,
-            velocity: self.delta * sigma_dot,
-            acceleration: self.delta * sigma_ddot,
-            rotation: self.start_rotation * rodrigues(&self.axis, self.angle * sigma),
-            angular_velocity: self.axis_world.as_ref() * (self.angle * sigma_dot),
-            angular_acceleration: self.axis_world.as_ref() * (self.angle * sigma_ddot),
+            position,
+            velocity,
+            acceleration,
+            rotation: g.start_rotation * rodrigues(&g.axis, g.angle * progress.fraction),
+            angular_velocity: self.axis_world.as_ref() * (g.angle * progress.rate),
+            angular_acceleration: self.axis_world.as_ref() * (g.angle * progress.rate_dot),
         }
     }
 
@@ -185,18 +171,18 @@ impl CartesianLine {
 
     /// `|p_f - p_i|`, m.
     pub fn length(&self) -> f64 {
-        self.delta.norm()
+        self.geometry.delta.norm()
     }
 
     /// The rotation angle `alpha` from `R_i` to `R_f`, rad, in `[0, pi]`.
     pub fn angle(&self) -> f64 {
-        self.angle
+        self.geometry.angle
     }
 
     /// The rotation axis in the start tool frame, `k` (z when there is no
     /// rotation).
     pub fn axis(&self) -> Unit<Vector3<f64>> {
-        self.axis
+        self.geometry.axis
     }
 
     /// The rotation axis in the world frame, `R_i k`.
@@ -212,27 +198,30 @@ impl CartesianLine {
 
     /// Whether the line translates (else it is a pure reorientation).
     pub fn translates(&self) -> bool {
-        self.delta != Vector3::zeros()
+        self.geometry.delta != Vector3::zeros()
     }
 
     /// The start pose `(p_i, R_i)`.
     pub fn start(&self) -> (Vector3<f64>, Rotation3<f64>) {
-        (self.start_position, self.start_rotation)
+        (self.geometry.start_position, self.geometry.start_rotation)
     }
 
     /// The end pose `(p_f, R_f)`.
     pub fn end(&self) -> (Vector3<f64>, Rotation3<f64>) {
-        (self.end_position, self.end_rotation)
+        (self.geometry.end_position, self.geometry.end_rotation)
     }
 }
 
 /// A validated line without its profile.
+#[derive(Clone, Copy, Debug, PartialEq)]
 struct Geometry {
     start_position: Vector3<f64>,
     start_rotation: Rotation3<f64>,
     end_position: Vector3<f64>,
     end_rotation: Rotation3<f64>,
+    /// `p_f - p_i`
     delta: Vector3<f64>,
+    /// axis in the start tool frame
     axis: Unit<Vector3<f64>>,
     angle: f64,
 }
@@ -255,7 +244,10 @@ impl Geometry {
                 value,
             });
         }
-        let q = tr_mul(start_rotation.matrix(), end_rotation.matrix());
+        // nalgebra's `tr_mul` sums each entry of `aᵀ b` as one column dot product
+        // in a fixed order, so `Rᵀ R` comes out exactly symmetric: equal end
+        // orientations give an angle of exactly 0
+        let q = start_rotation.matrix().tr_mul(end_rotation.matrix());
         let (axis, angle) = axis_angle(&q);
         if delta == Vector3::zeros() && angle == 0.0 {
             return Err(TrajectoryError::NoMotion);
@@ -290,16 +282,6 @@ impl Geometry {
             return Err(TrajectoryError::Overflow);
         }
         let axis_world = Unit::new_normalize(self.start_rotation * self.axis.into_inner());
-        Ok(CartesianLine {
-            start_position: self.start_position,
-            start_rotation: self.start_rotation,
-            end_position: self.end_position,
-            end_rotation: self.end_rotation,
-            delta: self.delta,
-            axis: self.axis,
-            axis_world,
-            angle: self.angle,
-            profile,
-        })
+        Ok(CartesianLine { geometry: self, axis_world, profile })
     }
 }

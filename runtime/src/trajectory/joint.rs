@@ -197,13 +197,7 @@ impl<const N: usize> JointTrajectory<N> for JointLine<N> {
     }
 
     fn state(&self, t: f64) -> JointState<N> {
-        let p = self.profile.sample(t);
-        let l = self.profile.length();
-        let (sigma, sigma_dot, sigma_ddot) = (p.s / l, p.s_dot / l, p.s_ddot / l);
-        JointState {
-            q: self.from + self.delta * sigma,
-            qd: self.delta * sigma_dot,
-            qdd: self.delta * sigma_ddot,
-        }
+        let (q, qd, qdd) = self.profile.progress(t).along(&self.from, &self.delta);
+        JointState { q, qd, qdd }
     }
 }

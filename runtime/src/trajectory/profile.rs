@@ -48,6 +48,8 @@
 //! the duration instead, `L = v (T - ta)` fixes `ta = T - L/v`, which must be
 //! in `(0, T/2]`: `L/T < v <= 2 L/T`, and `a = v/ta`.
 
+use nalgebra::SVector;
+
 use super::poly::Quintic;
 use super::{check_duration, clamp_time, finite_positive, ProfileKind, TrajectoryError};
 
@@ -66,6 +68,29 @@ pub struct ProfileSample {
     pub s_dot: f64,
     /// path acceleration s''(t)
     pub s_ddot: f64,
+}
+
+/// How far along its length a profile is at one time: `s/L` and its rates
+/// `s'/L`, `s''/L`, for the paths that scale one displacement by it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Progress {
+    /// `s/L`, from 0 to 1
+    pub(crate) fraction: f64,
+    /// `s'/L`, 1/s
+    pub(crate) rate: f64,
+    /// `s''/L`, 1/s²
+    pub(crate) rate_dot: f64,
+}
+
+impl Progress {
+    /// `start + delta s/L`, with its rates `delta s'/L` and `delta s''/L`.
+    pub(crate) fn along<const N: usize>(
+        &self,
+        start: &SVector<f64, N>,
+        delta: &SVector<f64, N>,
+    ) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
+        (start + delta * self.fraction, delta * self.rate, delta * self.rate_dot)
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -447,6 +472,13 @@ impl Profile {
                 }
             }
         }
+    }
+
+    /// `s/L`, `s'/L`, `s''/L` at time `t` (clamped into `[0, T]`).
+    pub(crate) fn progress(&self, t: f64) -> Progress {
+        let p = self.sample(t);
+        let l = self.length;
+        Progress { fraction: p.s / l, rate: p.s_dot / l, rate_dot: p.s_ddot / l }
     }
 
     /// s(t)
