@@ -50,7 +50,7 @@
 //! ([`load_torques`]).
 
 use crate::kinematics::ToolKinematics;
-use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3, Vector6};
+use nalgebra::{Rotation3, SMatrix, SVector, Vector3, Vector6};
 use robodyn_core::model::{Inertia, Link};
 use robodyn_core::Dynamics;
 
@@ -155,7 +155,7 @@ impl Load {
                 tool.linear_acceleration() + omega_dot.cross(&r) + omega.cross(&omega.cross(&r));
             let f = (a_c - gravity_world) * p.mass;
             // In tool axes: I_c (R^T wd) + (R^T w) x (I_c R^T w), then back to the world.
-            let inertia = inertia_matrix(&p.inertia);
+            let inertia = p.inertia.matrix();
             let w_t = rotation.tr_mul(&omega);
             let wd_t = rotation.tr_mul(&omega_dot);
             let n_c = rotation * (inertia * wd_t + w_t.cross(&(inertia * w_t)));
@@ -164,10 +164,6 @@ impl Load {
         }
         Vector6::new(force.x, force.y, force.z, moment.x, moment.y, moment.z)
     }
-}
-
-fn inertia_matrix(i: &Inertia) -> Matrix3<f64> {
-    Matrix3::new(i.xx, i.xy, i.xz, i.xy, i.yy, i.yz, i.xz, i.yz, i.zz)
 }
 
 /// How the tool moves at one instant, world frame.
