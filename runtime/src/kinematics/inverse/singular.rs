@@ -68,6 +68,18 @@ impl SphericalWristIk {
         }
     }
 
+    /// [`IkError::NonFinite`] for a non-finite `q`, else the singularity it
+    /// is in, if any: what the joint-rate functions check before solving.
+    fn check_regular(&self, q: &SVector<f64, 6>) -> Result<(), IkError> {
+        if !all_finite(q.iter()) {
+            return Err(IkError::NonFinite);
+        }
+        match self.singularity(q) {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
+    }
+
     /// `qd = J^-1 xd`, or the singularity `q` is in (see
     /// [`Kinematics::joint_velocity`](crate::kinematics::Kinematics::joint_velocity)).
     pub fn joint_velocity(
@@ -75,12 +87,7 @@ impl SphericalWristIk {
         q: &SVector<f64, 6>,
         xd: &Vector6<f64>,
     ) -> Result<SVector<f64, 6>, IkError> {
-        if !all_finite(q.iter()) {
-            return Err(IkError::NonFinite);
-        }
-        if let Some(e) = self.singularity(q) {
-            return Err(e);
-        }
+        self.check_regular(q)?;
         self.kin.joint_velocity(q, xd)
     }
 
@@ -92,12 +99,7 @@ impl SphericalWristIk {
         xd: &Vector6<f64>,
         xdd: &Vector6<f64>,
     ) -> Result<(SVector<f64, 6>, SVector<f64, 6>), IkError> {
-        if !all_finite(q.iter()) {
-            return Err(IkError::NonFinite);
-        }
-        if let Some(e) = self.singularity(q) {
-            return Err(e);
-        }
+        self.check_regular(q)?;
         self.kin.joint_rates(q, xd, xdd)
     }
 }
