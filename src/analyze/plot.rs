@@ -10,10 +10,11 @@
 //! changes public domain: `fonts/LICENSE-DejaVu.txt`) through `ab_glyph`.
 
 use super::output::Series;
+use super::report::joint_unit;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
-use robodyn::{JointType, Robot};
+use robodyn::Robot;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -246,21 +247,11 @@ fn write_chart(dir: &Path, chart: &Chart) -> Result<Vec<PathBuf>, String> {
     Ok(vec![svg, png])
 }
 
-fn unit(types: &[JointType], revolute: &str, prismatic: &str) -> String {
-    let r = types.contains(&JointType::Revolute);
-    let p = types.contains(&JointType::Prismatic);
-    match (r, p) {
-        (true, true) => format!("{revolute} | {prismatic}"),
-        (false, true) => prismatic.to_owned(),
-        _ => revolute.to_owned(),
-    }
-}
-
 /// Writes every plot into `dir`; returns the files.
 pub fn write_all(dir: &Path, p: &Plots<'_>) -> Result<Vec<PathBuf>, String> {
     register_font()?;
     let s = p.series;
-    let types: Vec<JointType> = p.robot.joints.iter().map(|j| j.joint_type).collect();
+    let unit = |revolute, prismatic| joint_unit(p.robot, revolute, prismatic);
     let labels: Vec<String> =
         p.robot.joint_names.iter().enumerate().map(|(i, n)| format!("{} {n}", i + 1)).collect();
     let per_joint = |rows: &[Vec<f64>]| -> Vec<(String, Vec<(f64, f64)>)> {
@@ -295,21 +286,21 @@ pub fn write_all(dir: &Path, p: &Plots<'_>) -> Result<Vec<PathBuf>, String> {
         Chart {
             file: "joint_positions".to_owned(),
             title: format!("{}: joint positions", p.title),
-            y_label: format!("q ({})", unit(&types, "rad", "m")),
+            y_label: format!("q ({})", unit("rad", "m")),
             lines: per_joint(&s.q),
             path3d: None,
         },
         Chart {
             file: "joint_velocities".to_owned(),
             title: format!("{}: joint velocities", p.title),
-            y_label: format!("q̇ ({})", unit(&types, "rad/s", "m/s")),
+            y_label: format!("q̇ ({})", unit("rad/s", "m/s")),
             lines: per_joint(&s.qd),
             path3d: None,
         },
         Chart {
             file: "joint_accelerations".to_owned(),
             title: format!("{}: joint accelerations", p.title),
-            y_label: format!("q̈ ({})", unit(&types, "rad/s²", "m/s²")),
+            y_label: format!("q̈ ({})", unit("rad/s²", "m/s²")),
             lines: per_joint(&s.qdd),
             path3d: None,
         },
@@ -318,7 +309,7 @@ pub fn write_all(dir: &Path, p: &Plots<'_>) -> Result<Vec<PathBuf>, String> {
         charts.push(Chart {
             file: format!("torques_{slug}"),
             title: format!("{}: joint torques, {name}", p.title),
-            y_label: format!("τ ({})", unit(&types, "N·m", "N")),
+            y_label: format!("τ ({})", unit("N·m", "N")),
             lines: per_joint(&load.tau),
             path3d: None,
         });

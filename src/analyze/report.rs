@@ -3,8 +3,8 @@
 use super::run::LoadResult;
 use super::scenario::{Elbow, Scenario};
 use super::{Motion, Solver};
-use robodyn::analysis::{JointStatistics, LimitKind, LimitViolation};
-use robodyn::trajectory::ProfileKind;
+use robodyn::analysis::{rpy, JointStatistics, LimitKind, LimitViolation};
+use robodyn::trajectory::{CartesianLine, ProfileKind};
 use robodyn::{JointType, Robot};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
@@ -155,6 +155,28 @@ fn render(cols: &[Col]) -> String {
     out
 }
 
+/// The revolute unit, the prismatic one, or both (`"rad | m"`), for the
+/// joint types `robot` has: the label of a quantity in joint space.
+pub(super) fn joint_unit(robot: &Robot, revolute: &str, prismatic: &str) -> String {
+    let has = |kind: JointType| robot.joints.iter().any(|j| j.joint_type == kind);
+    match (has(JointType::Revolute), has(JointType::Prismatic)) {
+        (true, true) => format!("{revolute} | {prismatic}"),
+        (false, true) => prismatic.to_owned(),
+        _ => revolute.to_owned(),
+    }
+}
+
+/// One end of a line: the tool point (m) and its roll, pitch, yaw (rad).
+struct LineEnd {
+    xyz: [f64; 3],
+    rpy: [f64; 3],
+}
+
+/// The start and the end of `line`, as the report prints them.
+fn line_ends(line: &CartesianLine) -> [LineEnd; 2] {
+    [line.start(), line.end()].map(|(p, r)| LineEnd { xyz: [p.x, p.y, p.z], rpy: rpy(&r) })
+}
+
 fn mm3(v: &[f64; 3]) -> String {
     let m = v.map(|x| fixed(x * 1e3, 1));
     format!("({}, {}, {}) mm", m[0], m[1], m[2])
@@ -185,38 +207,22 @@ fn short(v: f64) -> String {
 }
 
 impl Report<'_> {
-    fn types(&self) -> Vec<JointType> {
-        self.robot.joints.iter().map(|j| j.joint_type).collect()
-    }
-
-    /// `(revolute unit, prismatic unit)` chosen for the joints present.
+    /// The revolute or prismatic unit, or both, for the joints present.
     fn unit(&self, revolute: &str, prismatic: &str) -> String {
-        let types = self.types();
-        let r = types.contains(&JointType::Revolute);
-        let p = types.contains(&JointType::Prismatic);
-        match (r, p) {
-            (true, true) => format!("{revolute} | {prismatic}"),
-            (false, true) => prismatic.to_owned(),
-            _ => revolute.to_owned(),
-        }
+        joint_unit(self.robot, revolute, prismatic)
     }
 
     fn path_text(&self) -> String {
         match self.motion {
             Motion::Line { line, elbow } => {
-                let (p0, r0) = line.start();
-                let (p1, r1) = line.end();
-                let rpy = |r: &robodyn::nalgebra::Rotation3<f64>| {
-                    let (a, b, c) = r.euler_angles();
-                    [a, b, c]
-                };
+                let [start, end] = line_ends(line);
                 format!(
                     "line from {} rpy {}\n           to   {} rpy {}\n           {:.1} mm, \
                      turning {:.1} deg, elbow {}",
-                    mm3(&[p0.x, p0.y, p0.z]),
-                    deg3(&rpy(&r0)),
-                    mm3(&[p1.x, p1.y, p1.z]),
-                    deg3(&rpy(&r1)),
+                    mm3(&start.xyz),
+                    deg3(&start.rpy),
+                    mm3(&end.xyz),
+                    deg3(&end.rpy),
                     line.length() * 1e3,
                     line.angle().to_degrees(),
                     match elbow {
@@ -428,16 +434,11 @@ impl Report<'_> {
         let p = self.motion.profile();
         let path = match self.motion {
             Motion::Line { line, elbow } => {
-                let (p0, r0) = line.start();
-                let (p1, r1) = line.end();
-                let rpy = |r: &robodyn::nalgebra::Rotation3<f64>| {
-                    let (a, b, c) = r.euler_angles();
-                    [a, b, c]
-                };
+                let [start, end] = line_ends(line);
                 json!({
                     "kind": "line",
-                    "from": {"xyz": [p0.x, p0.y, p0.z], "rpy": rpy(&r0)},
-                    "to": {"xyz": [p1.x, p1.y, p1.z], "rpy": rpy(&r1)},
+                    "from": {"xyz": start.xyz, "rpy": start.rpy},
+                    "to": {"xyz": end.xyz, "rpy": end.rpy},
                     "length": line.length(),
                     "angle": line.angle(),
                     "elbow": match elbow { Elbow::Down => "down", Elbow::Up => "up" },

@@ -52,8 +52,8 @@ pub mod stats;
 
 pub use load::{joint_torques, joint_torques_at, load_torques, Load, ToolMotion, ToolState};
 pub use path::{
-    sample_cartesian, sample_cartesian_with_tool, sample_joint, CartesianSampler, JointPathSampler,
-    JointSample, LineSampler, PathError, PathFailure, PathSampler,
+    rpy, sample_cartesian, sample_cartesian_with_tool, sample_joint, CartesianSampler,
+    JointPathSampler, JointSample, LineSampler, PathError, PathFailure, PathSampler,
 };
 pub use run::{LoadCase, PathAnalysis, PathPoint};
 pub use stats::{JointStatistics, LimitKind, LimitViolation, PathStatistics, SampleError};

@@ -86,8 +86,9 @@ impl PathError {
     }
 }
 
-/// Roll, pitch, yaw of a rotation, rad.
-pub(crate) fn rpy(rotation: &Rotation3<f64>) -> [f64; 3] {
+/// Roll, pitch, yaw of a rotation, rad (nalgebra's `euler_angles`, the
+/// inverse of `Rotation3::from_euler_angles`).
+pub fn rpy(rotation: &Rotation3<f64>) -> [f64; 3] {
     let (r, p, y) = rotation.euler_angles();
     [r, p, y]
 }
