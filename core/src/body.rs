@@ -365,3 +365,20 @@ impl BodyChain {
 pub fn gravity_in_base(base: &Transform<f64>, gravity_world: [f64; 3]) -> [f64; 3] {
     (base.rotation.transpose() * Vector3::from(gravity_world)).into()
 }
+
+/// `bodies`, their joint values `q` and one per-body `work` slice, each cut
+/// to one length: the shortest of the three, lowered further by `limit`
+/// (given it; [`core::convert::identity`] for no other slice). The common
+/// start of every pass, after which the passes zip the slices and index
+/// nothing. Never `None` when `limit` does not raise the length (each cut is
+/// then within its slice), but a pass returns early on it rather than index.
+#[inline(always)]
+pub(crate) fn common_prefix<'b, 'q, 'w, S, W>(
+    bodies: &'b [BodyModel],
+    q: &'q [S],
+    work: &'w mut [W],
+    limit: impl FnOnce(usize) -> usize,
+) -> Option<(&'b [BodyModel], &'q [S], &'w mut [W])> {
+    let n = limit(bodies.len().min(q.len()).min(work.len()));
+    Some((bodies.get(..n)?, q.get(..n)?, work.get_mut(..n)?))
+}

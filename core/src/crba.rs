@@ -22,10 +22,11 @@
 //! and `M[i][j]` is that wrench carried inward to body `i` and projected on
 //! its axis. Reflected motor inertia is added to the diagonal.
 
-use crate::body::BodyModel;
+use crate::body::{common_prefix, BodyModel};
 use crate::frames::Step;
 use crate::inertia::BodyInertia;
 use crate::Scalar;
+use core::convert::identity;
 use nalgebra::Vector3;
 
 /// Per-body scratch space for [`mass_matrix`].
@@ -57,11 +58,10 @@ pub fn mass_matrix<S: Scalar>(
     work: &mut [CrbaWork<S>],
     mass: &mut [S],
 ) {
-    let n = bodies.len().min(q.len()).min(work.len());
-    let (Some(bodies), Some(q), Some(work)) = (bodies.get(..n), q.get(..n), work.get_mut(..n))
-    else {
+    let Some((bodies, q, work)) = common_prefix(bodies, q, work, identity) else {
         return;
     };
+    let n = bodies.len();
     for (body, state) in bodies.iter().zip(work.iter_mut()) {
         *state = CrbaWork {
             step: Step::zeroed(),

@@ -18,9 +18,10 @@
 //! angular terms at all, and the torque of a joint whose axis is parallel to
 //! gravity comes out as an exact zero instead of a sum that cancels.
 
-use crate::body::BodyModel;
+use crate::body::{common_prefix, BodyModel};
 use crate::frames::{constant_vector, Step};
 use crate::Scalar;
+use core::convert::identity;
 use nalgebra::Vector3;
 
 /// Per-body scratch space for [`gravity_torques`].
@@ -53,9 +54,7 @@ pub fn gravity_torques<S: Scalar>(
     tau: &mut [S],
 ) {
     let mut accel = constant_vector::<S>([-gravity[0], -gravity[1], -gravity[2]]);
-    let n = bodies.len().min(q.len()).min(work.len());
-    let (Some(bodies), Some(q), Some(work)) = (bodies.get(..n), q.get(..n), work.get_mut(..n))
-    else {
+    let Some((bodies, q, work)) = common_prefix(bodies, q, work, identity) else {
         return;
     };
     Step::each(bodies, q, |i, step| {
@@ -69,7 +68,7 @@ pub fn gravity_torques<S: Scalar>(
         }
         state.accel = accel;
     }
-    let count = n.min(tau.len());
+    let count = bodies.len().min(tau.len());
     // The composite of the bodies outboard of the current one, in the
     // current body's parent... carried as (mass, first moment in this frame).
     let mut outboard_mass = 0.0;

@@ -24,9 +24,10 @@
 //! `v_i` the velocity of its origin, `d z_i/dt = w_i x z_i` and
 //! `d/dt (p_tool - p_i) = v_tool - v_i`.
 
-use crate::body::BodyModel;
+use crate::body::{common_prefix, BodyModel};
 use crate::frames::{Step, Transform};
 use crate::Scalar;
+use core::convert::identity;
 use nalgebra::{Isometry3, SMatrix, SVector, Vector3, Vector6};
 
 /// The kinematics of an `N`-joint robot's tool: implemented by the generic
@@ -71,9 +72,7 @@ pub fn body_frames<S: Scalar>(
     q: &[S],
     frames: &mut [Transform<S>],
 ) {
-    let n = bodies.len().min(q.len()).min(frames.len());
-    let (Some(bodies), Some(q), Some(frames)) = (bodies.get(..n), q.get(..n), frames.get_mut(..n))
-    else {
+    let Some((bodies, q, frames)) = common_prefix(bodies, q, frames, identity) else {
         return;
     };
     // Each body's own step first (`Step::each` hands them out of order

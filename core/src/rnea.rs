@@ -45,7 +45,7 @@
 //! The first body's parent is the base, at rest (`w_p = wd_p = 0`, `U_p = 0`):
 //! its step leaves those terms out, which only the generic solver notices.
 
-use crate::body::BodyModel;
+use crate::body::{common_prefix, BodyModel};
 use crate::frames::{constant_vector, Step};
 use crate::inertia::Sym3;
 use crate::Scalar;
@@ -221,17 +221,23 @@ fn newton_euler<S: Scalar, const VELOCITY: bool, const ACCELERATION: bool>(
     work: &mut [RneaWork<S>],
     tau: &mut [S],
 ) {
-    let mut n = bodies.len().min(q.len()).min(work.len()).min(tau.len());
-    if VELOCITY {
-        n = n.min(qd.len());
-    }
-    if ACCELERATION {
-        n = n.min(qdd.len());
-    }
-    // Every slice cut to `n` once, so that the loops below index nothing.
-    let (Some(bodies), Some(q), Some(work), Some(tau)) =
-        (bodies.get(..n), q.get(..n), work.get_mut(..n), tau.get_mut(..n))
-    else {
+    // Every slice cut to one length `n` once, so that the loops below index
+    // nothing.
+    let limit = |mut n: usize| {
+        n = n.min(tau.len());
+        if VELOCITY {
+            n = n.min(qd.len());
+        }
+        if ACCELERATION {
+            n = n.min(qdd.len());
+        }
+        n
+    };
+    let Some((bodies, q, work)) = common_prefix(bodies, q, work, limit) else {
+        return;
+    };
+    let n = bodies.len();
+    let Some(tau) = tau.get_mut(..n) else {
         return;
     };
     let qd = qd.get(..n).unwrap_or_default();
