@@ -98,6 +98,13 @@ impl Inertia {
             self.xz, self.yz, self.zz,
         )
     }
+
+    /// The upper triangle of `m` taken as a symmetric inertia matrix
+    /// (its lower triangle is not read).
+    pub fn from_upper(m: &nalgebra::Matrix3<f64>) -> Self {
+        let [xx, yy, zz, xy, xz, yz] = crate::inertia::Sym3::from_upper(m).entries();
+        Inertia { xx, yy, zz, xy, xz, yz }
+    }
 }
 
 /// Inertial parameters of a rigid body.

@@ -19,15 +19,7 @@ pub fn principal_moments([sx, sy, sz]: [f64; 3]) -> [f64; 3] {
 /// `rotation`, so with products of inertia.
 pub fn rotated_inertia(principal: [f64; 3], rotation: &Rotation3<f64>) -> Inertia {
     let r = rotation.matrix();
-    let i = r * Matrix3::from_diagonal(&Vector3::from(principal)) * r.transpose();
-    Inertia {
-        xx: i[(0, 0)],
-        yy: i[(1, 1)],
-        zz: i[(2, 2)],
-        xy: i[(0, 1)],
-        xz: i[(0, 2)],
-        yz: i[(1, 2)],
-    }
+    Inertia::from_upper(&(r * Matrix3::from_diagonal(&Vector3::from(principal)) * r.transpose()))
 }
 
 impl Rng {
