@@ -51,8 +51,6 @@ pub mod trig;
 pub mod trig_f32;
 
 #[cfg(feature = "yaml")]
-// loader: lints applied in a follow-up.
-#[allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::indexing_slicing)]
 pub mod loader;
 
 pub use body::{BodyModel, JointMotion};

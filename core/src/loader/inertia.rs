@@ -8,20 +8,44 @@ use crate::model::Inertia;
 /// point mass, a thin rod, a flat plate) pass despite rounding.
 pub(crate) const TOLERANCE: f64 = 1e-12;
 
-/// The triangle inequalities `d[a] + d[b] >= d[c]` as `(a, b, c)`:
-/// `xx + yy >= zz`, `xx + zz >= yy`, `yy + zz >= xx`.
-pub(crate) const TRIANGLE: [(usize, usize, usize); 3] = [(0, 1, 2), (0, 2, 1), (1, 2, 0)];
+/// One of the triangle inequalities `a + b >= c` between the three diagonal
+/// entries `[xx, yy, zz]` (or the three principal moments, in the same
+/// places).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Triangle {
+    /// `xx + yy >= zz`
+    XyZ,
+    /// `xx + zz >= yy`
+    XzY,
+    /// `yy + zz >= xx`
+    YzX,
+}
+
+impl Triangle {
+    /// Every inequality, in the order they are checked.
+    pub(crate) const ALL: [Triangle; 3] = [Triangle::XyZ, Triangle::XzY, Triangle::YzX];
+
+    /// `(a, b, c)` of the inequality `a + b >= c`, picked from the three
+    /// values (entries, moments or their names) `[x, y, z]`.
+    pub(crate) fn pick<T>(self, [x, y, z]: [T; 3]) -> (T, T, T) {
+        match self {
+            Triangle::XyZ => (x, y, z),
+            Triangle::XzY => (x, z, y),
+            Triangle::YzX => (y, z, x),
+        }
+    }
+}
 
 /// Why an inertia is not that of a rigid body.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum InertiaProblem {
     /// An eigenvalue is negative; `moments` ascending.
     NotPsd { moments: [f64; 3] },
-    /// The diagonal entries break `TRIANGLE[which]`.
-    Triangle { which: usize },
-    /// The principal moments (ascending) break `TRIANGLE[which]`; only
+    /// The diagonal entries break the inequality `which`.
+    Triangle { which: Triangle },
+    /// The principal moments (ascending) break the inequality `which`; only
     /// possible with off-diagonal terms.
-    PrincipalTriangle { moments: [f64; 3], which: usize },
+    PrincipalTriangle { moments: [f64; 3], which: Triangle },
     /// The principal moments could not be computed (an entry not finite,
     /// or no convergence): rejected rather than let through unchecked.
     NoPrincipalMoments,
@@ -40,17 +64,19 @@ pub(crate) fn check(i: &Inertia) -> Result<(), InertiaProblem> {
     }
     let tol = TOLERANCE * scale;
     let moments = principal_moments(i).ok_or(InertiaProblem::NoPrincipalMoments)?;
-    if moments[0] < -tol {
+    let [smallest, _, _] = moments;
+    if smallest < -tol {
         return Err(InertiaProblem::NotPsd { moments });
     }
-    let d = [i.xx, i.yy, i.zz];
-    for (which, &(a, b, c)) in TRIANGLE.iter().enumerate() {
-        if d[a] + d[b] - d[c] < -tol {
+    for which in Triangle::ALL {
+        let (a, b, c) = which.pick([i.xx, i.yy, i.zz]);
+        if a + b - c < -tol {
             return Err(InertiaProblem::Triangle { which });
         }
     }
-    for (which, &(a, b, c)) in TRIANGLE.iter().enumerate() {
-        if moments[a] + moments[b] - moments[c] < -tol {
+    for which in Triangle::ALL {
+        let (a, b, c) = which.pick(moments);
+        if a + b - c < -tol {
             return Err(InertiaProblem::PrincipalTriangle { moments, which });
         }
     }

@@ -12,7 +12,7 @@ use std::string::String;
 use std::vec::Vec;
 
 use super::expr::{self, Dim, ExprError};
-use super::inertia::{self, InertiaProblem};
+use super::inertia::InertiaProblem;
 use crate::model::Inertia;
 
 /// Longest piece of user text quoted back in a message, in characters.
@@ -156,26 +156,25 @@ fn distance(a: &str, b: &str) -> usize {
 /// Why the inertia `i` at `path` is not physically possible.
 pub(crate) fn inertia_message(path: &str, i: &Inertia, p: InertiaProblem) -> String {
     match p {
-        InertiaProblem::NotPsd { moments } => format!(
+        InertiaProblem::NotPsd { moments: [m0, m1, m2] } => format!(
             "{path} is not positive semi-definite: its principal moments are {}, {}, {} kg·m² \
              (all must be >= 0)",
-            num6(moments[0]),
-            num6(moments[1]),
-            num6(moments[2])
+            num6(m0),
+            num6(m1),
+            num6(m2)
         ),
         InertiaProblem::Triangle { which } => {
-            let names = ["xx", "yy", "zz"];
-            let d = [i.xx, i.yy, i.zz];
-            let (a, b, c) = inertia::TRIANGLE[which];
+            let (name_a, name_b, name_c) = which.pick(["xx", "yy", "zz"]);
+            let (a, b, c) = which.pick([i.xx, i.yy, i.zz]);
             format!(
                 "{path} breaks the triangle inequality {} + {} >= {}: {} + {} < {} (short by {} kg·m²)",
-                names[a],
-                names[b],
-                names[c],
-                num(d[a]),
-                num(d[b]),
-                num(d[c]),
-                num6(d[c] - (d[a] + d[b]))
+                name_a,
+                name_b,
+                name_c,
+                num(a),
+                num(b),
+                num(c),
+                num6(c - (a + b))
             )
         }
         InertiaProblem::NoPrincipalMoments => format!(
@@ -183,17 +182,18 @@ pub(crate) fn inertia_message(path: &str, i: &Inertia, p: InertiaProblem) -> Str
              cannot be checked as physically possible"
         ),
         InertiaProblem::PrincipalTriangle { moments, which } => {
-            let (a, b, c) = inertia::TRIANGLE[which];
+            let [m0, m1, m2] = moments;
+            let (a, b, c) = which.pick(moments);
             format!(
                 "{path} breaks the triangle inequality of its principal moments \
                  ({}, {}, {} kg·m²): {} + {} < {} (short by {} kg·m²)",
-                num6(moments[0]),
-                num6(moments[1]),
-                num6(moments[2]),
-                num6(moments[a]),
-                num6(moments[b]),
-                num6(moments[c]),
-                num6(moments[c] - (moments[a] + moments[b]))
+                num6(m0),
+                num6(m1),
+                num6(m2),
+                num6(a),
+                num6(b),
+                num6(c),
+                num6(c - (a + b))
             )
         }
     }
