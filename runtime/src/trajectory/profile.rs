@@ -197,6 +197,25 @@ fn check_length(length: f64) -> Result<f64, TrajectoryError> {
     finite_positive(length, |length| TrajectoryError::InvalidLength { length })
 }
 
+/// The checks every profile given a duration starts with, in this order.
+fn length_and_duration(length: f64, duration: f64) -> Result<(f64, f64), TrajectoryError> {
+    Ok((check_length(length)?, check_duration(duration)?))
+}
+
+/// As [`length_and_duration`], then a peak speed that must be finite (the
+/// profile checks its range itself).
+fn length_duration_and_speed(
+    length: f64,
+    duration: f64,
+    speed: f64,
+) -> Result<(f64, f64, f64), TrajectoryError> {
+    let (length, duration) = length_and_duration(length, duration)?;
+    if !speed.is_finite() {
+        return Err(TrajectoryError::InvalidSpeed { speed });
+    }
+    Ok((length, duration, speed))
+}
+
 fn check_positive_speed(speed: f64) -> Result<f64, TrajectoryError> {
     finite_positive(speed, |speed| TrajectoryError::InvalidSpeed { speed })
 }
@@ -214,8 +233,7 @@ impl Profile {
     /// (zero acceleration at both ends). Peak speed `15/8 L/T`, peak
     /// acceleration `10/√3 L/T²`.
     pub fn quintic(length: f64, duration: f64) -> Result<Self, TrajectoryError> {
-        let length = check_length(length)?;
-        let duration = check_duration(duration)?;
+        let (length, duration) = length_and_duration(length, duration)?;
         let q = Quintic::rest_to_rest(0.0, length, duration)?;
         Ok(Profile {
             kind: ProfileKind::Quintic,
@@ -241,11 +259,8 @@ impl Profile {
         duration: f64,
         peak_speed: f64,
     ) -> Result<Self, TrajectoryError> {
-        let length = check_length(length)?;
-        let duration = check_duration(duration)?;
-        if !peak_speed.is_finite() {
-            return Err(TrajectoryError::InvalidSpeed { speed: peak_speed });
-        }
+        let (length, duration, peak_speed) =
+            length_duration_and_speed(length, duration, peak_speed)?;
         let min_speed = 5.0 * length / (3.0 * duration);
         if peak_speed < min_speed * (1.0 - SLACK) {
             return Err(TrajectoryError::PeakSpeedTooLow {
@@ -270,8 +285,7 @@ impl Profile {
         duration: f64,
         midpoint_speed: f64,
     ) -> Result<Self, TrajectoryError> {
-        let length = check_length(length)?;
-        let duration = check_duration(duration)?;
+        let (length, duration) = length_and_duration(length, duration)?;
         if !(midpoint_speed.is_finite() && midpoint_speed >= 0.0) {
             return Err(TrajectoryError::InvalidSpeed { speed: midpoint_speed });
         }
@@ -348,12 +362,7 @@ impl Profile {
         duration: f64,
         peak_speed: f64,
     ) -> Result<Self, TrajectoryError> {
-        let length = check_length(length)?;
-        let duration = check_duration(duration)?;
-        if !peak_speed.is_finite() {
-            return Err(TrajectoryError::InvalidSpeed { speed: peak_speed });
-        }
-        let v = peak_speed;
+        let (length, duration, v) = length_duration_and_speed(length, duration, peak_speed)?;
         let mean = length / duration;
         let max_speed = 2.0 * mean;
         let low = TrajectoryError::PeakSpeedTooLow {
@@ -387,8 +396,7 @@ impl Profile {
     /// Triangle: constant acceleration `4L/T²` to the peak speed `2L/T` at
     /// `T/2`, then constant deceleration.
     pub fn triangular(length: f64, duration: f64) -> Result<Self, TrajectoryError> {
-        let length = check_length(length)?;
-        let duration = check_duration(duration)?;
+        let (length, duration) = length_and_duration(length, duration)?;
         let t_acc = 0.5 * duration;
         let v = finite_or_overflow(2.0 * length / duration)?;
         let a = finite_or_overflow(v / t_acc)?;
