@@ -80,6 +80,21 @@ fn unpack<S: Real, const R: usize, const C: usize>(
     S::unpack(packed, out);
 }
 
+/// `out[i] = f(q_i)` for a quantity of the joint positions alone,
+/// `S::LANES` states a pass; `out` is named for a [`LengthMismatch`].
+#[inline(always)]
+fn of_positions<S: Real, const N: usize, const R: usize, const C: usize>(
+    q: &[SVector<S::Lane, N>],
+    (name, out): (&'static str, &mut [SMatrix<S::Lane, R, C>]),
+    f: impl Fn(&SVector<S, N>) -> SMatrix<S, R, C>,
+) -> Result<(), LengthMismatch> {
+    same_length(q.len(), &[(name, out.len())])?;
+    for (q, out) in q.chunks(S::LANES).zip(out.chunks_mut(S::LANES)) {
+        unpack(&f(&pack(q)), out);
+    }
+    Ok(())
+}
+
 /// The batch functions for lanes of type `S` (`Batch::<F32x8>::gravity(...)`);
 /// the free functions of this module are those of [`F64x4`].
 #[derive(Clone, Copy, Debug, Default)]
@@ -110,11 +125,7 @@ impl<S: Real> Batch<S> {
         q: &[SVector<S::Lane, N>],
         m: &mut [SMatrix<S::Lane, N, N>],
     ) -> Result<(), LengthMismatch> {
-        same_length(q.len(), &[("m", m.len())])?;
-        for (q, m) in q.chunks(S::LANES).zip(m.chunks_mut(S::LANES)) {
-            unpack(&robot.mass_matrix(&pack(q)), m);
-        }
-        Ok(())
+        of_positions(q, ("m", m), |q| robot.mass_matrix(q))
     }
 
     /// `v[i] = V(q_i, qd_i)`, no friction.
@@ -138,11 +149,7 @@ impl<S: Real> Batch<S> {
         q: &[SVector<S::Lane, N>],
         g: &mut [SVector<S::Lane, N>],
     ) -> Result<(), LengthMismatch> {
-        same_length(q.len(), &[("g", g.len())])?;
-        for (q, g) in q.chunks(S::LANES).zip(g.chunks_mut(S::LANES)) {
-            unpack(&robot.gravity(&pack(q)), g);
-        }
-        Ok(())
+        of_positions(q, ("g", g), |q| robot.gravity(q))
     }
 }
 

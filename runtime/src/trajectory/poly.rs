@@ -166,11 +166,12 @@ macro_rules! segment_evaluation {
     };
 }
 
-fn check_finite(what: &'static str, value: f64) -> Result<(), TrajectoryError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(TrajectoryError::NonFinite { what, value })
+/// [`TrajectoryError::NonFinite`] naming the first of the named `values`
+/// that is NaN or infinite.
+fn check_finite(values: &[(&'static str, f64)]) -> Result<(), TrajectoryError> {
+    match values.iter().find(|(_, value)| !value.is_finite()) {
+        Some(&(what, value)) => Err(TrajectoryError::NonFinite { what, value }),
+        None => Ok(()),
     }
 }
 
@@ -192,10 +193,7 @@ impl Cubic {
     /// [`TrajectoryError::Overflow`] if the derivatives would not fit an f64.
     pub fn new(p0: f64, v0: f64, p1: f64, v1: f64, duration: f64) -> Result<Self, TrajectoryError> {
         let t = check_duration(duration)?;
-        check_finite("p0", p0)?;
-        check_finite("v0", v0)?;
-        check_finite("p1", p1)?;
-        check_finite("v1", v1)?;
+        check_finite(&[("p0", p0), ("v0", v0), ("p1", p1), ("v1", v1)])?;
         let inv = 1.0 / t;
         let h = p1 - p0;
         let (w0, w1) = (v0 * t, v1 * t);
@@ -250,12 +248,7 @@ impl Quintic {
         duration: f64,
     ) -> Result<Self, TrajectoryError> {
         let t = check_duration(duration)?;
-        check_finite("p0", p0)?;
-        check_finite("v0", v0)?;
-        check_finite("a0", a0)?;
-        check_finite("p1", p1)?;
-        check_finite("v1", v1)?;
-        check_finite("a1", a1)?;
+        check_finite(&[("p0", p0), ("v0", v0), ("a0", a0), ("p1", p1), ("v1", v1), ("a1", a1)])?;
         let inv = 1.0 / t;
         let h = p1 - p0;
         let (w0, w1) = (v0 * t, v1 * t);

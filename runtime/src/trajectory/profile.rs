@@ -220,6 +220,28 @@ fn check_positive_speed(speed: f64) -> Result<f64, TrajectoryError> {
     finite_positive(speed, |speed| TrajectoryError::InvalidSpeed { speed })
 }
 
+/// The speed `v` of `profile` over `length` in `duration` s, moved onto
+/// `max_speed` if it is above it by no more than the slack;
+/// [`TrajectoryError::PeakSpeedTooHigh`] beyond.
+fn speed_at_most(
+    profile: ProfileKind,
+    length: f64,
+    duration: f64,
+    v: f64,
+    max_speed: f64,
+) -> Result<f64, TrajectoryError> {
+    if v > max_speed * (1.0 + SLACK) {
+        return Err(TrajectoryError::PeakSpeedTooHigh {
+            profile,
+            length,
+            duration,
+            peak_speed: v,
+            max_speed,
+        });
+    }
+    Ok(v.min(max_speed))
+}
+
 fn finite_or_overflow(x: f64) -> Result<f64, TrajectoryError> {
     if x.is_finite() {
         Ok(x)
@@ -294,16 +316,7 @@ impl Profile {
 
     fn two_segment(length: f64, duration: f64, v: f64) -> Result<Self, TrajectoryError> {
         let max_speed = 2.5 * length / duration;
-        if v > max_speed * (1.0 + SLACK) {
-            return Err(TrajectoryError::PeakSpeedTooHigh {
-                profile: ProfileKind::TwoSegmentQuintic,
-                length,
-                duration,
-                peak_speed: v,
-                max_speed,
-            });
-        }
-        let v = v.min(max_speed);
+        let v = speed_at_most(ProfileKind::TwoSegmentQuintic, length, duration, v, max_speed)?;
         let tc = 0.5 * duration;
         let first = Quintic::new(0.0, 0.0, 0.0, 0.5 * length, v, 0.0, tc)?;
         // speed extrema: u = 1 (v) and the root of the linear factor of s1''
@@ -375,16 +388,7 @@ impl Profile {
         if v <= mean {
             return Err(low);
         }
-        if v > max_speed * (1.0 + SLACK) {
-            return Err(TrajectoryError::PeakSpeedTooHigh {
-                profile: ProfileKind::Trapezoidal,
-                length,
-                duration,
-                peak_speed: v,
-                max_speed,
-            });
-        }
-        let v = v.min(max_speed);
+        let v = speed_at_most(ProfileKind::Trapezoidal, length, duration, v, max_speed)?;
         let t_acc = (duration - length / v).min(0.5 * duration);
         if t_acc <= 0.0 {
             return Err(low);
