@@ -48,8 +48,10 @@
 //! the duration instead, `L = v (T - ta)` fixes `ta = T - L/v`, which must be
 //! in `(0, T/2]`: `L/T < v <= 2 L/T`, and `a = v/ta`.
 
+use nalgebra::SVector;
+
 use super::poly::Quintic;
-use super::{clamp_time, ProfileKind, TrajectoryError};
+use super::{check_duration, clamp_time, finite_positive, ProfileKind, TrajectoryError};
 
 /// Relative slack on the feasibility limits, so that a limit computed with
 /// rounding (`5.0 / 3.0 * L / T`) is still accepted. A speed within the slack
@@ -66,6 +68,29 @@ pub struct ProfileSample {
     pub s_dot: f64,
     /// path acceleration s''(t)
     pub s_ddot: f64,
+}
+
+/// How far along its length a profile is at one time: `s/L` and its rates
+/// `s'/L`, `s''/L`, for the paths that scale one displacement by it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Progress {
+    /// `s/L`, from 0 to 1
+    pub(crate) fraction: f64,
+    /// `s'/L`, 1/s
+    pub(crate) rate: f64,
+    /// `s''/L`, 1/s²
+    pub(crate) rate_dot: f64,
+}
+
+impl Progress {
+    /// `start + delta s/L`, with its rates `delta s'/L` and `delta s''/L`.
+    pub(crate) fn along<const N: usize>(
+        &self,
+        start: &SVector<f64, N>,
+        delta: &SVector<f64, N>,
+    ) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
+        (start + delta * self.fraction, delta * self.rate, delta * self.rate_dot)
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -169,27 +194,52 @@ impl ProfileSpec {
 }
 
 fn check_length(length: f64) -> Result<f64, TrajectoryError> {
-    if length.is_finite() && length > 0.0 {
-        Ok(length)
-    } else {
-        Err(TrajectoryError::InvalidLength { length })
-    }
+    finite_positive(length, |length| TrajectoryError::InvalidLength { length })
 }
 
-fn check_duration(duration: f64) -> Result<f64, TrajectoryError> {
-    if duration.is_finite() && duration > 0.0 {
-        Ok(duration)
-    } else {
-        Err(TrajectoryError::InvalidDuration { duration })
+/// The checks every profile given a duration starts with, in this order.
+fn length_and_duration(length: f64, duration: f64) -> Result<(f64, f64), TrajectoryError> {
+    Ok((check_length(length)?, check_duration(duration)?))
+}
+
+/// As [`length_and_duration`], then a peak speed that must be finite (the
+/// profile checks its range itself).
+fn length_duration_and_speed(
+    length: f64,
+    duration: f64,
+    speed: f64,
+) -> Result<(f64, f64, f64), TrajectoryError> {
+    let (length, duration) = length_and_duration(length, duration)?;
+    if !speed.is_finite() {
+        return Err(TrajectoryError::InvalidSpeed { speed });
     }
+    Ok((length, duration, speed))
 }
 
 fn check_positive_speed(speed: f64) -> Result<f64, TrajectoryError> {
-    if speed.is_finite() && speed > 0.0 {
-        Ok(speed)
-    } else {
-        Err(TrajectoryError::InvalidSpeed { speed })
+    finite_positive(speed, |speed| TrajectoryError::InvalidSpeed { speed })
+}
+
+/// The speed `v` of `profile` over `length` in `duration` s, moved onto
+/// `max_speed` if it is above it by no more than the slack;
+/// [`TrajectoryError::PeakSpeedTooHigh`] beyond.
+fn speed_at_most(
+    profile: ProfileKind,
+    length: f64,
+    duration: f64,
+    v: f64,
+    max_speed: f64,
+) -> Result<f64, TrajectoryError> {
+    if v > max_speed * (1.0 + SLACK) {
+        return Err(TrajectoryError::PeakSpeedTooHigh {
+            profile,
+            length,
+            duration,
+            peak_speed: v,
+            max_speed,
+        });
     }
+    Ok(v.min(max_speed))
 }
 
 fn finite_or_overflow(x: f64) -> Result<f64, TrajectoryError> {
@@ -205,8 +255,7 @@ impl Profile {
     /// (zero acceleration at both ends). Peak speed `15/8 L/T`, peak
     /// acceleration `10/√3 L/T²`.
     pub fn quintic(length: f64, duration: f64) -> Result<Self, TrajectoryError> {
-        let length = check_length(length)?;
-        let duration = check_duration(duration)?;
+        let (length, duration) = length_and_duration(length, duration)?;
         let q = Quintic::rest_to_rest(0.0, length, duration)?;
         Ok(Profile {
             kind: ProfileKind::Quintic,
@@ -232,11 +281,8 @@ impl Profile {
         duration: f64,
         peak_speed: f64,
     ) -> Result<Self, TrajectoryError> {
-        let length = check_length(length)?;
-        let duration = check_duration(duration)?;
-        if !peak_speed.is_finite() {
-            return Err(TrajectoryError::InvalidSpeed { speed: peak_speed });
-        }
+        let (length, duration, peak_speed) =
+            length_duration_and_speed(length, duration, peak_speed)?;
         let min_speed = 5.0 * length / (3.0 * duration);
         if peak_speed < min_speed * (1.0 - SLACK) {
             return Err(TrajectoryError::PeakSpeedTooLow {
@@ -261,8 +307,7 @@ impl Profile {
         duration: f64,
         midpoint_speed: f64,
     ) -> Result<Self, TrajectoryError> {
-        let length = check_length(length)?;
-        let duration = check_duration(duration)?;
+        let (length, duration) = length_and_duration(length, duration)?;
         if !(midpoint_speed.is_finite() && midpoint_speed >= 0.0) {
             return Err(TrajectoryError::InvalidSpeed { speed: midpoint_speed });
         }
@@ -271,16 +316,7 @@ impl Profile {
 
     fn two_segment(length: f64, duration: f64, v: f64) -> Result<Self, TrajectoryError> {
         let max_speed = 2.5 * length / duration;
-        if v > max_speed * (1.0 + SLACK) {
-            return Err(TrajectoryError::PeakSpeedTooHigh {
-                profile: ProfileKind::TwoSegmentQuintic,
-                length,
-                duration,
-                peak_speed: v,
-                max_speed,
-            });
-        }
-        let v = v.min(max_speed);
+        let v = speed_at_most(ProfileKind::TwoSegmentQuintic, length, duration, v, max_speed)?;
         let tc = 0.5 * duration;
         let first = Quintic::new(0.0, 0.0, 0.0, 0.5 * length, v, 0.0, tc)?;
         // speed extrema: u = 1 (v) and the root of the linear factor of s1''
@@ -314,10 +350,9 @@ impl Profile {
     ) -> Result<Self, TrajectoryError> {
         let length = check_length(length)?;
         let v = check_positive_speed(peak_speed)?;
-        let a = peak_acceleration;
-        if !(a.is_finite() && a > 0.0) {
-            return Err(TrajectoryError::InvalidAcceleration { acceleration: a });
-        }
+        let a = finite_positive(peak_acceleration, |acceleration| {
+            TrajectoryError::InvalidAcceleration { acceleration }
+        })?;
         if v * v > a * length * (1.0 + SLACK) {
             return Err(TrajectoryError::PeakSpeedUnreachable {
                 length,
@@ -340,12 +375,7 @@ impl Profile {
         duration: f64,
         peak_speed: f64,
     ) -> Result<Self, TrajectoryError> {
-        let length = check_length(length)?;
-        let duration = check_duration(duration)?;
-        if !peak_speed.is_finite() {
-            return Err(TrajectoryError::InvalidSpeed { speed: peak_speed });
-        }
-        let v = peak_speed;
+        let (length, duration, v) = length_duration_and_speed(length, duration, peak_speed)?;
         let mean = length / duration;
         let max_speed = 2.0 * mean;
         let low = TrajectoryError::PeakSpeedTooLow {
@@ -358,16 +388,7 @@ impl Profile {
         if v <= mean {
             return Err(low);
         }
-        if v > max_speed * (1.0 + SLACK) {
-            return Err(TrajectoryError::PeakSpeedTooHigh {
-                profile: ProfileKind::Trapezoidal,
-                length,
-                duration,
-                peak_speed: v,
-                max_speed,
-            });
-        }
-        let v = v.min(max_speed);
+        let v = speed_at_most(ProfileKind::Trapezoidal, length, duration, v, max_speed)?;
         let t_acc = (duration - length / v).min(0.5 * duration);
         if t_acc <= 0.0 {
             return Err(low);
@@ -379,8 +400,7 @@ impl Profile {
     /// Triangle: constant acceleration `4L/T²` to the peak speed `2L/T` at
     /// `T/2`, then constant deceleration.
     pub fn triangular(length: f64, duration: f64) -> Result<Self, TrajectoryError> {
-        let length = check_length(length)?;
-        let duration = check_duration(duration)?;
+        let (length, duration) = length_and_duration(length, duration)?;
         let t_acc = 0.5 * duration;
         let v = finite_or_overflow(2.0 * length / duration)?;
         let a = finite_or_overflow(v / t_acc)?;
@@ -464,6 +484,13 @@ impl Profile {
                 }
             }
         }
+    }
+
+    /// `s/L`, `s'/L`, `s''/L` at time `t` (clamped into `[0, T]`).
+    pub(crate) fn progress(&self, t: f64) -> Progress {
+        let p = self.sample(t);
+        let l = self.length;
+        Progress { fraction: p.s / l, rate: p.s_dot / l, rate_dot: p.s_ddot / l }
     }
 
     /// s(t)
