@@ -67,23 +67,30 @@ pub trait Real: Scalar + Default + Send + Sync {
     }
 }
 
+/// The lane functions of a scalar type: one lane, itself.
+macro_rules! single_lane {
+    () => {
+        #[inline(always)]
+        fn from_lanes(mut lane: impl FnMut(usize) -> Self) -> Self {
+            lane(0)
+        }
+
+        #[inline(always)]
+        fn lane(self, i: usize) -> Self {
+            if i == 0 {
+                self
+            } else {
+                0.0
+            }
+        }
+    };
+}
+
 impl Real for f64 {
     type Lane = f64;
     const LANES: usize = 1;
 
-    #[inline(always)]
-    fn from_lanes(mut lane: impl FnMut(usize) -> f64) -> Self {
-        lane(0)
-    }
-
-    #[inline(always)]
-    fn lane(self, i: usize) -> f64 {
-        if i == 0 {
-            self
-        } else {
-            0.0
-        }
-    }
+    single_lane!();
 
     /// [`crate::trig::sin_cos_n`]: two angles per SSE2 register. An odd
     /// count goes pair by pair, the last padded (LLVM keeps an odd-length
@@ -139,19 +146,7 @@ impl Real for f32 {
     type Lane = f32;
     const LANES: usize = 1;
 
-    #[inline(always)]
-    fn from_lanes(mut lane: impl FnMut(usize) -> f32) -> Self {
-        lane(0)
-    }
-
-    #[inline(always)]
-    fn lane(self, i: usize) -> f32 {
-        if i == 0 {
-            self
-        } else {
-            0.0
-        }
-    }
+    single_lane!();
 
     #[inline(always)]
     fn sin_cos_n<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {
