@@ -110,13 +110,27 @@ impl<S: Real> Batch<S> {
         tau: &mut [SVector<S::Lane, N>],
     ) -> Result<(), LengthMismatch> {
         same_length(q.len(), &[("qd", qd.len()), ("qdd", qdd.len()), ("tau", tau.len())])?;
+        Self::inverse_dynamics_of_equal_lengths(robot, q, qd, qdd, tau);
+        Ok(())
+    }
+
+    /// [`Batch::inverse_dynamics`] for slices the caller made equally long
+    /// (longer ones are cut to the shortest): the path analysis' blocks.
+    pub(crate) fn inverse_dynamics_of_equal_lengths<const N: usize, R>(
+        robot: &R,
+        q: &[SVector<S::Lane, N>],
+        qd: &[SVector<S::Lane, N>],
+        qdd: &[SVector<S::Lane, N>],
+        tau: &mut [SVector<S::Lane, N>],
+    ) where
+        R: Dynamics<N, S> + ?Sized,
+    {
         let lanes = S::LANES;
         let states = q.chunks(lanes).zip(qd.chunks(lanes)).zip(qdd.chunks(lanes));
         for (((q, qd), qdd), tau) in states.zip(tau.chunks_mut(lanes)) {
             let packed = robot.inverse_dynamics(&pack(q), &pack(qd), &pack(qdd));
             unpack(&packed, tau);
         }
-        Ok(())
     }
 
     /// `m[i] = M(q_i)`, reflected motor inertia included.

@@ -330,3 +330,83 @@ fn a_nan_in_a_load_stops_the_analysis_with_the_time() {
     assert_eq!(error.reason, PathFailure::NonFiniteTorque { load: 1 });
     assert!(error.to_string().contains("non-finite joint torque with load 1"), "{error}");
 }
+
+/// A joint path whose sample number `fail_at` fails (a stand-in for an
+/// unreachable pose), to check the analysis' blocks of four samples.
+struct FailingAt<'a, P> {
+    inner: P,
+    calls: usize,
+    fail_at: usize,
+    error: &'a PathError,
+}
+
+impl<P: PathSampler<6>> PathSampler<6> for FailingAt<'_, P> {
+    fn duration(&self) -> f64 {
+        self.inner.duration()
+    }
+
+    fn sample(&mut self, t: f64) -> Result<(JointSample<6>, ToolState<6>), PathError> {
+        let call = self.calls;
+        self.calls += 1;
+        if call == self.fail_at {
+            Err(*self.error)
+        } else {
+            self.inner.sample(t)
+        }
+    }
+}
+
+#[test]
+fn the_batched_analysis_sees_every_sample_in_order_up_to_a_failure() {
+    // Sample counts and failures on every position of a block of four
+    // lanes, and past the end: the observer sees the samples before the
+    // failing one, in order, each with its own single-call torques bit for
+    // bit, and the run returns the sampler's error.
+    let arm = seed_scenario_arm();
+    let path = JointQuintic::rest_to_rest(&SVector::zeros(), &SVector::repeat(0.5), 1.0).unwrap();
+    let loads = [Load::NONE, Load::point_mass(3.0)];
+    let error = PathError {
+        t: -1.0,
+        position: Vector3::zeros(),
+        rpy: [0.0; 3],
+        reason: PathFailure::Kinematics(IkError::NonFinite),
+    };
+    for samples in [1, 2, 3, 4, 5, 8, 9, 11] {
+        for fail_at in 0..=samples {
+            let analysis =
+                PathAnalysis::new(&arm.dynamics, arm.gravity_world).with_samples(samples);
+            let inner = JointPathSampler::new(&path, &arm.kinematics);
+            let mut sampler = FailingAt { inner, calls: 0, fail_at, error: &error };
+            let mut seen = 0;
+            let run = analysis.statistics(&mut sampler, loads, NO_LIMITS, |point| {
+                assert_eq!(point.index, seen);
+                let t = analysis.sample_time(1.0, seen);
+                let s = sample_joint(&path, t);
+                assert_eq!(*point.sample, s);
+                let robot = arm.dynamics.inverse_dynamics(&s.q, &s.qd, &s.qdd);
+                assert_eq!(point.cases[0].torque, robot);
+                let tool = ToolState::new(&arm.kinematics, &s.q, &s.qd, &s.qdd);
+                let loaded = joint_torques_at(
+                    &arm.dynamics,
+                    &tool,
+                    &loads[1],
+                    &arm.gravity_world,
+                    &s.q,
+                    &s.qd,
+                    &s.qdd,
+                );
+                assert_eq!(point.cases[1].torque, loaded);
+                seen += 1;
+            });
+            let what = format!("{samples} samples, sample {fail_at} failing");
+            if fail_at < samples {
+                assert_eq!(run.unwrap_err(), error, "{what}");
+                assert_eq!(seen, fail_at, "{what}");
+            } else {
+                assert!(run.is_ok(), "{what}");
+                assert_eq!(seen, samples, "{what}");
+            }
+            assert_eq!(sampler.calls, (fail_at + 1).min(samples), "{what}: samples asked for");
+        }
+    }
+}

@@ -34,6 +34,7 @@ use output::Recorder;
 use progress::Progress;
 use robodyn::analysis::{JointPathSampler, LineSampler, PathError, PathFailure};
 use robodyn::kinematics::{IkError, Kinematics, SphericalWristIk, ToolKinematics};
+use robodyn::lanes::F64x4;
 use robodyn::model::JointLimits;
 use robodyn::nalgebra::{Rotation3, SVector, Vector3};
 use robodyn::trajectory::{CartesianLine, JointLine, Profile, ProfileSpec};
@@ -393,7 +394,7 @@ fn kinematics<const N: usize>(robot: &Robot) -> Result<Kinematics<N>, Failure> {
     Kinematics::<N>::from_robot(robot).map_err(|e| Failure::Message(e.to_string()))
 }
 
-fn line_with<D: Dynamics<6>>(
+fn line_with<D: Dynamics<6, F64x4>>(
     dynamics: &D,
     ik: &SphericalWristIk,
     line: &CartesianLine,
@@ -405,7 +406,7 @@ fn line_with<D: Dynamics<6>>(
 
 /// A joint path on generated dynamics and kinematics (`robot` implements
 /// both) or on the generic ones.
-fn joint_with<const N: usize, D: Dynamics<N>, K: ToolKinematics<N>>(
+fn joint_with<const N: usize, D: Dynamics<N, F64x4>, K: ToolKinematics<N>>(
     dynamics: &D,
     kinematics: &K,
     path: &JointPath,

@@ -8,6 +8,7 @@ use super::progress::Progress;
 use robodyn::analysis::{
     JointStatistics, LimitViolation, Load, LoadCase, PathAnalysis, PathError, PathSampler,
 };
+use robodyn::lanes::F64x4;
 use robodyn::model::JointLimits;
 use robodyn::nalgebra::Vector3;
 use robodyn::trajectory::Profile;
@@ -57,7 +58,7 @@ pub struct JointPath {
 }
 
 /// Runs `path` with `dynamics` through [`PathAnalysis`].
-pub fn run<const N: usize, D: Dynamics<N>, P: PathSampler<N>>(
+pub fn run<const N: usize, D: Dynamics<N, F64x4>, P: PathSampler<N>>(
     dynamics: &D,
     path: &mut P,
     ctx: Context<'_>,

@@ -1,14 +1,17 @@
 //! The analysis loop: sample a path at evenly spaced times, the robot's
-//! dynamics once per sample, each load's torques (`tau_robot - J^T w_load`,
+//! dynamics of four samples per pass ([`crate::batch`] on
+//! [`F64x4`](robodyn_core::lanes::F64x4), bit-identical to one call each), each load's torques (`tau_robot - J^T w_load`,
 //! [`super::load`]) and [`PathStatistics`] per load, with an observer that
 //! sees every sample (for a recorder, a progress bar).
 
 use super::load::{load_torques, Load, ToolState};
 use super::path::{rpy, JointSample, PathError, PathFailure, PathSampler};
 use super::stats::PathStatistics;
+use crate::batch::Batch;
 use nalgebra::{SVector, Vector3};
+use robodyn_core::lanes::F64x4;
 use robodyn_core::model::JointLimits;
-use robodyn_core::Dynamics;
+use robodyn_core::{Dynamics, Real};
 
 /// 2,001 samples, as the seed paper's scenario.
 const DEFAULT_SAMPLES: usize = 2001;
@@ -55,7 +58,10 @@ pub struct PathPoint<'s, const N: usize> {
 
 /// A whole path analysis: `samples` evenly spaced times over a path's
 /// duration, each sample's joint state from a [`PathSampler`], the robot's
-/// dynamics once per sample, and each [`LoadCase`]'s torques and statistics.
+/// dynamics four samples per SIMD pass ([`crate::batch`]: the torques are
+/// bit-identical to one `f64` call per sample), and each [`LoadCase`]'s
+/// torques and statistics. `D` is the robot's dynamics on
+/// [`F64x4`] lanes: the generated code and the generic solver both are.
 #[derive(Clone, Copy, Debug)]
 pub struct PathAnalysis<'d, D> {
     /// the robot's dynamics
@@ -103,7 +109,7 @@ impl<'d, D> PathAnalysis<'d, D> {
         observe: F,
     ) -> Result<[PathStatistics<N>; K], PathError>
     where
-        D: Dynamics<N>,
+        D: Dynamics<N, F64x4>,
         P: PathSampler<N> + ?Sized,
         F: FnMut(&PathPoint<'_, N>),
     {
@@ -124,33 +130,74 @@ impl<'d, D> PathAnalysis<'d, D> {
         mut observe: F,
     ) -> Result<(), PathError>
     where
-        D: Dynamics<N>,
+        D: Dynamics<N, F64x4>,
         P: PathSampler<N> + ?Sized,
         F: FnMut(&PathPoint<'_, N>),
     {
         let duration = path.duration();
-        for index in 0..self.samples {
-            let t = self.sample_time(duration, index);
-            let (sample, tool) = path.sample(t)?;
-            let s = &sample;
-            let robot = self.dynamics.inverse_dynamics(&s.q, &s.qd, &s.qdd);
-            for (load, case) in cases.iter_mut().enumerate() {
-                case.torque = robot;
-                if !case.load.is_none() {
-                    case.torque += load_torques(&tool, &case.load, &self.gravity_world);
+        // Blocks of one SIMD pass: the states of up to `LANES` samples, their
+        // robot torques in one batched call (bit-identical to one call per
+        // sample, `crate::batch`), then each sample in order through the
+        // loads, the statistics and the observer.
+        const LANES: usize = <F64x4 as Real>::LANES;
+        let mut block: [Option<(JointSample<N>, ToolState<N>)>; LANES] = [None; LANES];
+        let mut first = 0;
+        while first < self.samples {
+            let mut failure = None;
+            for (k, slot) in block.iter_mut().enumerate() {
+                *slot = None;
+                if failure.is_some() || first + k >= self.samples {
+                    continue;
                 }
-                // The joint state is finite (the sampler checked it), so only
-                // the torque can be rejected.
-                case.statistics.push(t, &s.q, &s.qd, &s.qdd, &case.torque).map_err(|_| {
-                    PathError {
-                        t,
-                        position: tool.motion.position,
-                        rpy: rpy(&tool.motion.rotation),
-                        reason: PathFailure::NonFiniteTorque { load },
-                    }
-                })?;
+                match path.sample(self.sample_time(duration, first + k)) {
+                    Ok(sampled) => *slot = Some(sampled),
+                    Err(e) => failure = Some(e),
+                }
             }
-            observe(&PathPoint { index, sample: s, tool: &tool, cases });
+            // Empty slots (past the end, after a failure) compute a zero
+            // state whose torque is dropped.
+            let state = |k: usize, of: fn(&JointSample<N>) -> SVector<f64, N>| match block.get(k) {
+                Some(Some((sample, _))) => of(sample),
+                _ => SVector::zeros(),
+            };
+            let q: [SVector<f64, N>; LANES] = core::array::from_fn(|k| state(k, |s| s.q));
+            let qd: [SVector<f64, N>; LANES] = core::array::from_fn(|k| state(k, |s| s.qd));
+            let qdd: [SVector<f64, N>; LANES] = core::array::from_fn(|k| state(k, |s| s.qdd));
+            let mut robot = [SVector::<f64, N>::zeros(); LANES];
+            Batch::<F64x4>::inverse_dynamics_of_equal_lengths(
+                self.dynamics,
+                &q,
+                &qd,
+                &qdd,
+                &mut robot,
+            );
+            let samples = block.iter().map_while(Option::as_ref);
+            for (k, ((sample, tool), robot)) in samples.zip(&robot).enumerate() {
+                let index = first + k;
+                let t = sample.t;
+                for (load, case) in cases.iter_mut().enumerate() {
+                    case.torque = *robot;
+                    if !case.load.is_none() {
+                        case.torque += load_torques(tool, &case.load, &self.gravity_world);
+                    }
+                    // The joint state is finite (the sampler checked it), so
+                    // only the torque can be rejected.
+                    let s = sample;
+                    case.statistics.push(t, &s.q, &s.qd, &s.qdd, &case.torque).map_err(|_| {
+                        PathError {
+                            t,
+                            position: tool.motion.position,
+                            rpy: rpy(&tool.motion.rotation),
+                            reason: PathFailure::NonFiniteTorque { load },
+                        }
+                    })?;
+                }
+                observe(&PathPoint { index, sample, tool, cases });
+            }
+            if let Some(e) = failure {
+                return Err(e);
+            }
+            first += LANES;
         }
         Ok(())
     }
