@@ -46,6 +46,9 @@ pub mod usage;
 use emit::{emit_body, parameter_name, EmittedBody, Number, Outputs};
 use functions::{FunctionSpec, Shape, Trait, FUNCTIONS};
 use robodyn_core::body::BodyChain;
+use robodyn_core::loader::urdf;
+pub use robodyn_core::loader::urdf::UrdfOptions;
+use robodyn_core::loader::RobotFormat;
 use robodyn_core::{LoadError, Robot};
 use stats::OpCounts;
 use std::fmt::Write as _;
@@ -372,21 +375,55 @@ pub fn format_code(code: &str) -> Result<String, GenerateError> {
 }
 
 /// Loads the robot file at `path`, naming it `name_for_errors` in messages
-/// (the macro passes the path as the user wrote it).
+/// (the macro passes the path as the user wrote it). The format goes by the
+/// extension: `.urdf`, or `.yaml` / `.yml`.
 pub fn load(path: &Path, name_for_errors: &str) -> Result<Robot, GenerateError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| GenerateError::Load(LoadError::io(name_for_errors, &e)))?;
-    Ok(Robot::from_yaml_str(&text, name_for_errors)?)
+    load_with(path, name_for_errors, &UrdfOptions::default())
 }
 
-/// Formatted code for the robot file at `path`: a unit struct named after
-/// the robot (`puma560` -> `Puma560`) implementing `robodyn::Dynamics<N>`.
-/// The output compiles against `robodyn` with `default-features = false`.
+/// [`load`] with the options of a URDF (tip, tool, gravity, non-physical
+/// inertias); giving any of them for a YAML file is an error, since a D-H
+/// table is already one chain.
+pub fn load_with(
+    path: &Path,
+    name_for_errors: &str,
+    options: &UrdfOptions,
+) -> Result<Robot, GenerateError> {
+    let format = RobotFormat::of(path).map_err(|e| {
+        GenerateError::Load(LoadError::nowhere(name_for_errors, e.message().to_string()))
+    })?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| GenerateError::Load(LoadError::io(name_for_errors, &e)))?;
+    match format {
+        RobotFormat::Urdf => Ok(urdf::load(&text, name_for_errors, options)?.robot),
+        RobotFormat::Yaml if *options != UrdfOptions::default() => {
+            Err(GenerateError::Load(LoadError::nowhere(
+                name_for_errors,
+                "tip, tool, gravity and accept_nonphysical_inertia apply to URDF files only (a \
+                 YAML robot file is one chain and gives its own gravity)"
+                    .to_string(),
+            )))
+        }
+        RobotFormat::Yaml => Ok(Robot::from_yaml_str(&text, name_for_errors)?),
+    }
+}
+
+/// Formatted code for the robot file at `path` (`.yaml`, `.yml` or
+/// `.urdf`): a unit struct named after the robot (`puma560` -> `Puma560`)
+/// implementing `robodyn::Dynamics<N>`. The output compiles against
+/// `robodyn` with `default-features = false`.
 #[cfg(feature = "format")]
 pub fn generate(path: impl AsRef<Path>) -> Result<String, GenerateError> {
+    generate_with(path, &UrdfOptions::default())
+}
+
+/// [`generate`] with a URDF's options ([`load_with`]).
+#[cfg(feature = "format")]
+pub fn generate_with(path: impl AsRef<Path>, options: &UrdfOptions) -> Result<String, GenerateError> {
     let path = path.as_ref();
-    let robot = Robot::from_yaml_file(path)?;
-    GeneratedRobot::new(&robot, &path.display().to_string()).file()
+    let name = path.display().to_string();
+    let robot = load_with(path, &name, options)?;
+    GeneratedRobot::new(&robot, &name).file()
 }
 
 #[cfg(test)]

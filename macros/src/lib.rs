@@ -40,6 +40,18 @@ use syn::{parse_macro_input, Data, DeriveInput, LitStr, Token};
 /// A plain crate name (`my_robodyn`) is used as `::my_robodyn`, like the
 /// default; any other path (`crate::deps::robodyn`, `::my_robodyn`) as
 /// written.
+///
+/// A URDF (`.urdf`) loads as `robodyn check` loads it: the chain from the
+/// root link to the tip, other movable joints locked at zero. Name the tip
+/// when the movable joints branch, the tool link when it is not the tip,
+/// and accept a file whose inertias are not physically possible:
+///
+/// ```ignore
+/// #[robodyn::robot_dynamics("panda.urdf", tip = "panda_link8", tool = "panda_hand_tcp")]
+/// pub struct Panda;
+/// #[robodyn::robot_dynamics("arm.urdf", accept_nonphysical_inertia = true)]
+/// pub struct Arm;
+/// ```
 #[proc_macro_attribute]
 pub fn robot_dynamics(args: TokenStream, item: TokenStream) -> TokenStream {
     let item = parse_macro_input!(item as DeriveInput);
@@ -48,14 +60,14 @@ pub fn robot_dynamics(args: TokenStream, item: TokenStream) -> TokenStream {
         return quote_spanned!(span=> ::core::compile_error!("#[robot_dynamics] goes on a struct"); #item)
             .into();
     }
-    let Arguments { path: path_literal, runtime_path } = match syn::parse::<Arguments>(args) {
+    let Arguments { path: path_literal, runtime_path, urdf } = match syn::parse::<Arguments>(args) {
         Ok(arguments) => arguments,
         Err(error) => {
             let error = error.to_compile_error();
             return quote!(#error #item).into();
         }
     };
-    match expand(&path_literal, &runtime_path, &item) {
+    match expand(&path_literal, &runtime_path, &urdf, &item) {
         Ok(tokens) => tokens.into(),
         Err(message) => {
             let span = path_literal.span();
@@ -64,38 +76,77 @@ pub fn robot_dynamics(args: TokenStream, item: TokenStream) -> TokenStream {
     }
 }
 
-/// `"robot.yaml"` and an optional `crate = "path"`.
+/// `"robot.yaml"` and optional `crate = "path"`, `tip = "link"`,
+/// `tool = "link"`, `accept_nonphysical_inertia = true`.
 struct Arguments {
     /// the robot file as written
     path: LitStr,
     /// the path generated code names the runtime crate by
     runtime_path: String,
+    /// a URDF's options
+    urdf: robodyn_codegen::UrdfOptions,
 }
 
 impl Parse for Arguments {
     fn parse(input: ParseStream<'_>) -> syn::Result<Self> {
         let path = input.parse()?;
         let mut runtime_path = None;
+        let mut urdf = robodyn_codegen::UrdfOptions::default();
+        let mut accept_seen = false;
         while !input.is_empty() {
             input.parse::<Token![,]>()?;
             if input.is_empty() {
                 break;
             }
-            let lookahead = input.lookahead1();
-            if !lookahead.peek(Token![crate]) {
-                return Err(lookahead.error());
+            if input.peek(Token![crate]) {
+                let key = input.parse::<Token![crate]>()?;
+                input.parse::<Token![=]>()?;
+                let literal: LitStr = input.parse()?;
+                if runtime_path.is_some() {
+                    return Err(syn::Error::new(key.span, "`crate` is given twice"));
+                }
+                runtime_path = Some(crate_path(&literal)?);
+                continue;
             }
-            let key = input.parse::<Token![crate]>()?;
+            let key: syn::Ident = input.parse().map_err(|e| {
+                syn::Error::new(
+                    e.span(),
+                    "expected `crate`, `tip`, `tool` or `accept_nonphysical_inertia`",
+                )
+            })?;
             input.parse::<Token![=]>()?;
-            let literal: LitStr = input.parse()?;
-            if runtime_path.is_some() {
-                return Err(syn::Error::new(key.span, "`crate` is given twice"));
+            let twice = || syn::Error::new(key.span(), format!("`{key}` is given twice"));
+            match key.to_string().as_str() {
+                "tip" | "tool" => {
+                    let literal: LitStr = input.parse()?;
+                    let slot = if key == "tip" { &mut urdf.tip } else { &mut urdf.tool };
+                    if slot.is_some() {
+                        return Err(twice());
+                    }
+                    *slot = Some(literal.value());
+                }
+                "accept_nonphysical_inertia" => {
+                    let literal: syn::LitBool = input.parse()?;
+                    if accept_seen {
+                        return Err(twice());
+                    }
+                    accept_seen = true;
+                    urdf.accept_nonphysical_inertia = literal.value;
+                }
+                _ => {
+                    return Err(syn::Error::new(
+                        key.span(),
+                        format!(
+                            "unknown argument `{key}`: expected `crate`, `tip`, `tool` or \
+                             `accept_nonphysical_inertia`"
+                        ),
+                    ))
+                }
             }
-            runtime_path = Some(crate_path(&literal)?);
         }
         let runtime_path =
             runtime_path.unwrap_or_else(|| robodyn_codegen::DEFAULT_RUNTIME_PATH.to_string());
-        Ok(Arguments { path, runtime_path })
+        Ok(Arguments { path, runtime_path, urdf })
     }
 }
 
@@ -115,11 +166,12 @@ fn crate_path(literal: &LitStr) -> syn::Result<String> {
 fn expand(
     path_literal: &LitStr,
     runtime_path: &str,
+    urdf: &robodyn_codegen::UrdfOptions,
     item: &DeriveInput,
 ) -> Result<proc_macro2::TokenStream, String> {
     let written = path_literal.value();
     let path = resolve(&written);
-    let robot = robodyn_codegen::load(&path, &written).map_err(|e| e.to_string())?;
+    let robot = robodyn_codegen::load_with(&path, &written, urdf).map_err(|e| e.to_string())?;
     let generated =
         robodyn_codegen::GeneratedRobot::with_runtime_path(&robot, &written, runtime_path);
     let type_name = item.ident.to_string();
@@ -175,12 +227,25 @@ mod tests {
     }
 
     #[test]
+    fn urdf_arguments() {
+        let urdf = |arguments: &str| syn::parse_str::<Arguments>(arguments).map(|a| a.urdf).unwrap();
+        let u = urdf(r#""panda.urdf", tip = "panda_link8", tool = "panda_hand_tcp", crate = "rd""#);
+        assert_eq!(u.tip.as_deref(), Some("panda_link8"));
+        assert_eq!(u.tool.as_deref(), Some("panda_hand_tcp"));
+        assert!(!u.accept_nonphysical_inertia);
+        assert!(urdf(r#""a.urdf", accept_nonphysical_inertia = true"#).accept_nonphysical_inertia);
+    }
+
+    #[test]
     fn bad_crate_arguments_are_errors() {
         let error = |arguments: &str| runtime_path(arguments).expect_err(arguments);
         assert!(error(r#""arm.yaml", crate = "not a path""#).contains("`crate` must be a path"));
         assert!(error(r#""arm.yaml", crate = "robodyn<T>""#).contains("`crate` must be a path"));
         assert!(error(r#""arm.yaml", crate = "a", crate = "b""#).contains("given twice"));
-        assert!(error(r#""arm.yaml", krate = "a""#).contains("expected `crate`"));
+        assert!(error(r#""arm.yaml", krate = "a""#).contains("unknown argument `krate`"));
+        assert!(error(r#""arm.urdf", tip = "a", tip = "b""#).contains("given twice"));
+        assert!(error(r#""arm.urdf", tip = 3"#).contains("expected string literal"));
+        assert!(error(r#""arm.urdf", 3"#).contains("expected `crate`, `tip`"));
         assert!(error(r#""arm.yaml", crate = a"#).contains("expected string literal"));
     }
 }

@@ -112,6 +112,7 @@ mod message;
 mod node;
 mod reader;
 mod schema;
+pub mod urdf;
 pub mod yaml;
 
 /// Largest file accepted, in bytes.
@@ -189,6 +190,16 @@ impl Robot {
         Self::from_yaml_str(&text, &name)
     }
 
+    /// Loads a robot file of either format, chosen by the extension: `.urdf`
+    /// (with default [`urdf::UrdfOptions`]) or `.yaml` / `.yml`.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Robot, LoadError> {
+        let path = path.as_ref();
+        match RobotFormat::of(path)? {
+            RobotFormat::Urdf => Self::from_urdf_file(path),
+            RobotFormat::Yaml => Self::from_yaml_file(path),
+        }
+    }
+
     /// Loads a robot from YAML text; errors name the file `name_for_errors`.
     pub fn from_yaml_str(text: &str, name_for_errors: &str) -> Result<Robot, LoadError> {
         if text.len() > MAX_FILE_BYTES {
@@ -196,6 +207,37 @@ impl Robot {
         }
         let root = node::parse(text, name_for_errors)?;
         schema::robot(name_for_errors, &root)
+    }
+}
+
+/// The two robot-file formats.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RobotFormat {
+    /// `docs/robot-description.md`'s YAML (`.yaml`, `.yml`)
+    Yaml,
+    /// URDF (`.urdf`), read by [`urdf`]
+    Urdf,
+}
+
+impl RobotFormat {
+    /// The format of `path` by its extension (case-insensitive); an error
+    /// naming the extension otherwise.
+    pub fn of(path: &Path) -> Result<Self, LoadError> {
+        let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+        match ext.as_deref() {
+            Some("urdf") => Ok(RobotFormat::Urdf),
+            Some("yaml" | "yml") => Ok(RobotFormat::Yaml),
+            other => Err(LoadError::nowhere(
+                &path.display().to_string(),
+                match other {
+                    Some(e) => format!(
+                        "unknown robot file extension `.{e}`: expected .yaml, .yml (robodyn's                          format) or .urdf"
+                    ),
+                    None => "a robot file's name ends in .yaml, .yml or .urdf; this one has no                              extension"
+                        .to_owned(),
+                },
+            )),
+        }
     }
 }
 
