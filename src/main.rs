@@ -1,8 +1,12 @@
 //! The `robodyn` command line.
 //!
-//! - `robodyn check ROBOT.yaml`: validate a robot file and summarise it;
-//! - `robodyn eval ROBOT.yaml --states STATES.json`: the generic solver on given states;
-//! - `robodyn generate ROBOT.yaml [-o FILE] [--stats [--json]]`: specialised code;
+//! - `robodyn check ROBOT`: validate a robot file (`.yaml` or `.urdf`) and summarise it;
+//! - `robodyn eval ROBOT --states STATES.json`: the generic solver on given states;
+//! - `robodyn generate ROBOT [-o FILE] [--stats [--json]]`: specialised code;
+//! - `robodyn convert ROBOT.yaml --to urdf [-o FILE]`: the robot as URDF;
+//!
+//! A URDF takes `--tip`, `--tool` and `--accept-nonphysical-inertia` (check,
+//! eval, generate);
 //! - `robodyn analyze [SCENARIO.yaml] [--json] [--out DIR]`: a robot along a
 //!   path under loads (the seed paper's Table 2), see [`analyze`];
 //!
@@ -11,7 +15,7 @@
 mod analyze;
 mod commands;
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -22,25 +26,74 @@ struct Cli {
     command: Command,
 }
 
+/// How a URDF becomes a chain (refused with a YAML file).
+#[derive(Args, Clone, Debug, Default)]
+struct UrdfArgs {
+    /// URDF: the link that ends the chain (needed when the movable joints branch)
+    #[arg(long, value_name = "LINK")]
+    tip: Option<String>,
+    /// URDF: the tool link, rigidly attached to the tip (default: the tip)
+    #[arg(long, value_name = "LINK")]
+    tool: Option<String>,
+    /// URDF: accept inertias that are not physically possible, with a warning
+    #[arg(long)]
+    accept_nonphysical_inertia: bool,
+}
+
+impl UrdfArgs {
+    fn options(&self) -> robodyn::loader::urdf::UrdfOptions {
+        robodyn::loader::urdf::UrdfOptions {
+            tip: self.tip.clone(),
+            tool: self.tool.clone(),
+            gravity: None,
+            accept_nonphysical_inertia: self.accept_nonphysical_inertia,
+        }
+    }
+}
+
+/// Formats `convert` writes.
+#[derive(ValueEnum, Clone, Copy, Debug)]
+enum Format {
+    Urdf,
+}
+
 #[derive(Subcommand)]
 enum Command {
-    /// Validate a robot file; print its joints, convention and total mass.
+    /// Validate a robot file (.yaml or .urdf); print its joints, total mass
+    /// and, for a URDF, the chain, the locked joints and warnings.
     Check {
-        /// the robot file (docs/robot-description.md)
+        /// the robot file (docs/robot-description.md: YAML or URDF)
         robot: PathBuf,
+        #[command(flatten)]
+        urdf: UrdfArgs,
     },
     /// Evaluate the generic solver on states read from a JSON file.
     Eval {
-        /// the robot file
+        /// the robot file (.yaml or .urdf)
         robot: PathBuf,
         /// `{"states": [{"q": [...], "qd": [...], "qdd": [...]}, ...]}`
         #[arg(long)]
         states: PathBuf,
+        #[command(flatten)]
+        urdf: UrdfArgs,
+    },
+    /// Write a robot file in another format (a YAML robot as URDF).
+    Convert {
+        /// the robot file
+        robot: PathBuf,
+        /// the format to write
+        #[arg(long, value_enum)]
+        to: Format,
+        /// write here instead of stdout
+        #[arg(short, long)]
+        output: Option<PathBuf>,
     },
     /// Generate specialised Rust dynamics code for a robot.
     Generate {
-        /// the robot file
+        /// the robot file (.yaml or .urdf)
         robot: PathBuf,
+        #[command(flatten)]
+        urdf: UrdfArgs,
         /// write the code here instead of stdout
         #[arg(short, long)]
         output: Option<PathBuf>,
@@ -70,10 +123,13 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Check { robot } => commands::check(&robot),
-        Command::Eval { robot, states } => commands::eval(&robot, &states),
-        Command::Generate { robot, output, stats, json } => {
-            commands::generate(&robot, output.as_deref(), stats, json)
+        Command::Check { robot, urdf } => commands::check(&robot, &urdf.options()),
+        Command::Eval { robot, states, urdf } => commands::eval(&robot, &states, &urdf.options()),
+        Command::Convert { robot, to: Format::Urdf, output } => {
+            commands::convert_to_urdf(&robot, output.as_deref())
+        }
+        Command::Generate { robot, output, stats, json, urdf } => {
+            commands::generate(&robot, output.as_deref(), stats, json, &urdf.options())
         }
         Command::Analyze { scenario, json, out } => {
             analyze::analyze(scenario.as_deref(), json, out.as_deref())

@@ -6,6 +6,11 @@
 #   bash benches/pinocchio/run.sh kinematics-reference [ROBOT ...]
 #       only step 1, then kinematics_reference.py (default: every robot of
 #       robots/): writes tests/data/reference/kinematics/ROBOT.json
+#   bash benches/pinocchio/run.sh urdf-reference [ARGS ...]
+#       only step 1, then urdf_reference.py: fetches the example-robot-data
+#       wheel (pip download), copies its arms' URDFs into tests/data/urdf/ and
+#       writes Pinocchio's references beside them, and the round trips of
+#       robots/*.yaml through `robodyn convert --to urdf`
 #
 # 1. a virtual environment with `pin` (Pinocchio 4.1.0), `cmeel-eigen` and
 #    PyYAML (in $PIN_VENV, default target/pinocchio-venv; reused when there);
@@ -26,8 +31,8 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 root=$(pwd)
 command=bench
-if [ "${1:-}" = kinematics-reference ]; then
-    command=kinematics-reference
+if [ "${1:-}" = kinematics-reference ] || [ "${1:-}" = urdf-reference ]; then
+    command=$1
     shift
 fi
 robots=("$@")
@@ -44,6 +49,9 @@ fi
 py=$venv/bin/python
 if [ $command = kinematics-reference ]; then
     exec "$py" benches/pinocchio/kinematics_reference.py ${robots[@]+"${robots[@]}"}
+fi
+if [ $command = urdf-reference ]; then
+    exec "$py" benches/pinocchio/urdf_reference.py ${robots[@]+"${robots[@]}"}
 fi
 prefix=$("$py" -c "import site; print(site.getsitepackages()[0])")/cmeel.prefix
 [ -d "$prefix/include/pinocchio" ] || { echo "no Pinocchio headers under $prefix" >&2; exit 1; }

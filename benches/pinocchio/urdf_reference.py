@@ -45,6 +45,8 @@ import zipfile
 import numpy as np
 import pinocchio as pin
 
+import helper
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 OUT = ROOT / "tests" / "data" / "urdf"
 SEED = 20250611
@@ -54,11 +56,11 @@ ERD_VERSION = "6.0.0"
 # name, path inside the package's robots/ folder, tip link, tool link, licence
 # (from the package folder's README.md or LICENSE, as the wheel ships it).
 ROBOTS = [
-    ("ur3", "ur_description/urdf/ur3_robot.urdf", None, "tool0", "BSD-3-Clause"),
-    ("ur5", "ur_description/urdf/ur5_robot.urdf", None, "tool0", "BSD-3-Clause"),
-    ("ur10", "ur_description/urdf/ur10_robot.urdf", None, "tool0", "BSD-3-Clause"),
+    ("ur3", "ur_description/urdf/ur3_robot.urdf", None, "tool0", "BSD"),
+    ("ur5", "ur_description/urdf/ur5_robot.urdf", None, "tool0", "BSD"),
+    ("ur10", "ur_description/urdf/ur10_robot.urdf", None, "tool0", "BSD"),
     ("panda", "panda_description/urdf/panda.urdf", "panda_link8", "panda_hand_tcp", "Apache-2.0"),
-    ("kinova", "kinova_description/robots/kinova.urdf", None, "j2s6s200_end_effector", "BSD-3-Clause"),
+    ("kinova", "kinova_description/robots/kinova.urdf", None, "j2s6s200_end_effector", "BSD"),
     ("xarm7", "xarm_description/urdf/xarm7.urdf", None, None, "BSD-3-Clause"),
     ("so101", "so_arm_description/urdf/so101.urdf", None, None, "Apache-2.0"),
 ]
@@ -134,8 +136,10 @@ def rows(m):
     return [list(map(float, r)) for r in np.asarray(m)]
 
 
-def reference(path, tip, tool, name, source, licence):
+def reference(path, tip, tool, name, source, licence, gravity=None):
     full = pin.buildModelFromUrdf(str(path))
+    if gravity is not None:
+        full.gravity.linear = np.array(gravity)
     tip = tip or leaf_link(full)
     chain, locked = chain_and_locked(full, tip)
     locked_names = [full.names[j] for j in locked]
@@ -213,9 +217,13 @@ def main():
     out.mkdir(exist_ok=True)
     for yaml in sorted((ROOT / "robots").glob("*.yaml")):
         urdf = out / f"{yaml.stem}.urdf"
-        subprocess.run([str(robodyn), "convert", str(yaml), "--to", "urdf", "-o", str(urdf)], check=True)
+        relative = f"robots/{yaml.name}"
+        subprocess.run([str(robodyn), "convert", relative, "--to", "urdf", "-o", str(urdf)], cwd=ROOT, check=True)
+        # URDF has no gravity: the robot file's, as robodyn's test passes it.
+        gravity = helper.chain(yaml)["gravity"]
         write(out / f"{yaml.stem}.json",
-              reference(urdf, "tool", None, yaml.stem, f"robots/{yaml.name} via robodyn convert", "as robodyn"))
+              reference(urdf, None, "tool", yaml.stem, f"{relative} via robodyn convert",
+                        "as robodyn (MIT OR Apache-2.0)", gravity))
 
 
 if __name__ == "__main__":

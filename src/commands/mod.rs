@@ -1,15 +1,32 @@
 //! One function per subcommand; each returns what to print or the error line.
 
+mod urdf;
+
+pub use urdf::convert_to_urdf;
+
 use robodyn::kinematics::{Kinematics, ToolKinematics};
+use robodyn::loader::urdf::UrdfOptions;
 use robodyn::nalgebra::{SMatrix, SVector};
 use robodyn::{DynamicNewtonEuler, JointType, Robot};
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 use std::path::Path;
 
+/// The robot file at `path`, YAML or URDF by its extension (the URDF
+/// options refused for a YAML file).
+pub fn load_robot(path: &Path, options: &UrdfOptions) -> Result<Robot, String> {
+    let written = path.display().to_string();
+    robodyn_codegen::load_with(path, &written, options).map_err(|e| e.to_string())
+}
+
 /// `robodyn check`.
-pub fn check(path: &Path) -> Result<String, String> {
-    let robot = Robot::from_yaml_file(path).map_err(|e| e.to_string())?;
+pub fn check(path: &Path, options: &UrdfOptions) -> Result<String, String> {
+    if robodyn::loader::RobotFormat::of(path).map_err(|e| e.to_string())?
+        == robodyn::loader::RobotFormat::Urdf
+    {
+        return urdf::check(path, options);
+    }
+    let robot = load_robot(path, options)?;
     let mut out = String::new();
     let _ = writeln!(out, "{}: valid robot file", path.display());
     let _ = writeln!(out, "name:       {}", robot.name);
@@ -44,6 +61,13 @@ pub fn check(path: &Path) -> Result<String, String> {
             joint.link.mass
         );
     }
+    if robot.joints.iter().any(|j| j.motor.is_some()) {
+        let _ = writeln!(
+            out,
+            "\nnote: motor reflected inertia (gear_ratio² × inertia) has no URDF element: \
+             `robodyn convert --to urdf` leaves it out (in a comment)"
+        );
+    }
     Ok(out)
 }
 
@@ -70,8 +94,12 @@ fn read_vector(state: &Value, key: &str, index: usize, dof: usize) -> Result<Vec
 }
 
 /// `robodyn eval`.
-pub fn eval(robot_path: &Path, states_path: &Path) -> Result<String, String> {
-    let robot = Robot::from_yaml_file(robot_path).map_err(|e| e.to_string())?;
+pub fn eval(
+    robot_path: &Path,
+    states_path: &Path,
+    options: &UrdfOptions,
+) -> Result<String, String> {
+    let robot = load_robot(robot_path, options)?;
     let text = std::fs::read_to_string(states_path)
         .map_err(|e| format!("{}: cannot read file: {e}", states_path.display()))?;
     let input: Value = serde_json::from_str(&text).map_err(|e| {
@@ -169,9 +197,10 @@ pub fn generate(
     output: Option<&Path>,
     stats: bool,
     json: bool,
+    options: &UrdfOptions,
 ) -> Result<String, String> {
     let written = robot_path.display().to_string();
-    let robot = robodyn_codegen::load(robot_path, &written).map_err(|e| e.to_string())?;
+    let robot = load_robot(robot_path, options)?;
     let generated = robodyn_codegen::GeneratedRobot::new(&robot, &written);
     let text = if stats {
         if json {

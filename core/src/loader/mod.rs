@@ -113,6 +113,7 @@ mod node;
 mod reader;
 mod schema;
 pub mod urdf;
+mod urdf_export;
 pub mod yaml;
 
 /// Largest file accepted, in bytes.

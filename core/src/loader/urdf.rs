@@ -76,6 +76,8 @@ use std::vec::Vec;
 use nalgebra::{Matrix3, Vector3};
 use roxmltree::{Document, Node, ParsingOptions};
 
+pub use super::urdf_export::to_urdf;
+
 use super::inertia;
 use super::message::{inertia_message, num, quote};
 use super::{read_text_file, too_large, LoadError, MAX_FILE_BYTES};
