@@ -234,7 +234,7 @@ impl RobotFormat {
                     Some(e) => format!(
                         "unknown robot file extension `.{e}`: expected .yaml, .yml (robodyn's                          format) or .urdf"
                     ),
-                    None => "a robot file's name ends in .yaml, .yml or .urdf; this one has no                              extension"
+                    None => "a robot file's name ends in .yaml, .yml or .urdf; this one has no extension"
                         .to_owned(),
                 },
             )),

@@ -389,11 +389,12 @@ impl<'a> Reader<'a, '_> {
             at = joints.get(*j).map_or(root_link, |j| j.parent);
         }
         path_joints.reverse();
-        let on_chain: Vec<bool> = (0..joints.len())
-            .map(|j| {
-                path_joints.contains(&j) && joints.get(j).is_some_and(|j| j.kind != Kind::Fixed)
-            })
-            .collect();
+        let mut on_chain = std::vec![false; joints.len()];
+        for &j in &path_joints {
+            if let (Some(slot), Some(joint)) = (on_chain.get_mut(j), joints.get(j)) {
+                *slot = joint.kind != Kind::Fixed;
+            }
+        }
         if !on_chain.iter().any(|&c| c) {
             return Err(self.err(
                 links.get(tip).map_or(root, |l| l.node),
@@ -796,18 +797,22 @@ impl<'a> Reader<'a, '_> {
                 self.err(root, format!("the tip link {} is not a link of this robot", quote(name)))
             });
         }
-        // A link that a movable joint moves and below which no movable joint is.
-        let mut leaves = Vec::new();
-        for j in joints.iter().filter(|j| j.kind != Kind::Fixed) {
-            let below = tree
-                .preorder(j.child)
-                .into_iter()
-                .skip(1)
-                .any(|l| tree.parent_kind(l, joints).is_some_and(|k| k != Kind::Fixed));
-            if !below {
-                leaves.push(j.child);
+        // A link that a movable joint moves and below which no movable joint
+        // is: whether a movable joint is below each link, children first.
+        let mut movable_below = std::vec![false; links.len()];
+        for link in tree.preorder(root_link).into_iter().rev() {
+            let below = movable_below.get(link).copied().unwrap_or(false);
+            let Some(Some(j)) = tree.parent_joint.get(link) else { continue };
+            let Some(joint) = joints.get(*j) else { continue };
+            if let Some(slot) = movable_below.get_mut(joint.parent) {
+                *slot |= below || joint.kind != Kind::Fixed;
             }
         }
+        let leaves: Vec<usize> = joints
+            .iter()
+            .filter(|j| j.kind != Kind::Fixed && !movable_below.get(j.child).copied().unwrap_or(true))
+            .map(|j| j.child)
+            .collect();
         match leaves.as_slice() {
             [one] => Ok(*one),
             [] => Err(self.err(
@@ -850,10 +855,6 @@ impl Tree {
             }
         }
         Tree { children, parent_joint: parent_joint.to_vec() }
-    }
-
-    fn parent_kind(&self, link: usize, joints: &[JointData]) -> Option<Kind> {
-        self.parent_joint.get(link).copied().flatten().and_then(|j| joints.get(j)).map(|j| j.kind)
     }
 
     /// `from` and its descendants, parents before children (iterative: no
