@@ -5,7 +5,7 @@
 //! `<target>/tests/trybuild/robodyn-cli/`, which is that build's
 //! CARGO_MANIFEST_DIR, and so the base of the macro's relative paths. The
 //! cases name their robot files as this package sees them
-//! (`tests/ui/NAME.yaml`); the test puts copies at the same place in
+//! (`tests/ui/NAME.yaml`, `.urdf`); the test puts copies at the same place in
 //! trybuild's project first, wherever the target directory is
 //! (CARGO_TARGET_DIR or not). Were trybuild's project elsewhere, the cases
 //! would report "cannot read file" instead of the expected line and column,
@@ -42,13 +42,13 @@ fn macro_errors_point_at_the_path_and_the_file_position() {
     let mut copied = 0;
     for entry in std::fs::read_dir(&source).expect("tests/ui/") {
         let path = entry.expect("a directory entry").path();
-        if path.extension().is_some_and(|e| e == "yaml") {
+        if path.extension().is_some_and(|e| e == "yaml" || e == "urdf") {
             let to = mirror.join(path.file_name().expect("a file name"));
             std::fs::copy(&path, &to).unwrap_or_else(|e| panic!("{}: {e}", to.display()));
             copied += 1;
         }
     }
-    assert_eq!(copied, 2, "the robot files of tests/ui/");
+    assert_eq!(copied, 3, "the robot files of tests/ui/");
     let cases = trybuild::TestCases::new();
     cases.compile_fail("tests/ui/*.rs");
 }
