@@ -9,6 +9,8 @@ use robodyn::analysis::Load;
 use robodyn::loader::yaml::{self, found, joint_dim, num, quote, Dim, Fields, Kind, Node, Reader};
 use robodyn::nalgebra::Vector3;
 use robodyn::trajectory::{ProfileSpec, TrajectoryError};
+use robodyn::loader::urdf::{self, UrdfOptions};
+use robodyn::loader::RobotFormat;
 use robodyn::{LoadError, Pose, Robot};
 use std::path::{Path, PathBuf};
 
@@ -17,7 +19,7 @@ pub const DEFAULT_SAMPLES: usize = 2001;
 /// Most samples accepted.
 pub const MAX_SAMPLES: usize = 100_000_000;
 
-const TOP_KEYS: &[&str] = &["robot", "base", "path", "profile", "samples", "loads"];
+const TOP_KEYS: &[&str] = &["robot", "tip", "tool", "base", "path", "profile", "samples", "loads"];
 const PATH_KEYS: &[&str] = &["line", "joint"];
 const LINE_KEYS: &[&str] = &["from", "to", "elbow"];
 const JOINT_KEYS: &[&str] = &["from", "to"];
@@ -171,7 +173,17 @@ pub fn load_str(
     // The robot first: joint paths need its joint count and types.
     let robot_node = r.required(&f, "robot")?;
     let robot_written = r.string(robot_node, "robot", "the path of a robot file")?.to_owned();
-    let (robot_source, robot) = load_robot(&r, robot_node, &robot_written, resolver)?;
+    let mut urdf = UrdfOptions::default();
+    let mut urdf_key = None;
+    for key in ["tip", "tool"] {
+        if let Some(n) = f.get(key) {
+            let link = r.string(n, key, "the name of a URDF link")?.to_owned();
+            urdf_key = urdf_key.or(f.key_node(key));
+            *(if key == "tip" { &mut urdf.tip } else { &mut urdf.tool }) = Some(link);
+        }
+    }
+    let (robot_source, robot) =
+        load_robot(&r, robot_node, &robot_written, resolver, &urdf, urdf_key)?;
 
     let base = match f.get("base") {
         Some(n) => Some(r.pose(n, "base")?),
@@ -210,6 +222,8 @@ fn load_robot(
     node: &Node,
     written: &str,
     resolver: RobotResolver<'_>,
+    urdf: &UrdfOptions,
+    urdf_key: Option<&Node>,
 ) -> Result<(RobotSource, Robot), LoadError> {
     match resolver {
         RobotResolver::Bundled { written: bundled, text, name } if written == bundled => {
@@ -239,7 +253,19 @@ fn load_robot(
                 }
                 Ok(_) => {}
             }
-            let robot = Robot::from_yaml_file(&path).map_err(|e| {
+            let format = RobotFormat::of(&path).map_err(|e| r.err(node, format!("robot: {}", e.message())))?;
+            if let (RobotFormat::Yaml, Some(key)) = (format, urdf_key) {
+                return Err(r.err(
+                    key,
+                    "tip and tool apply to a URDF robot (a YAML robot file is one chain with its own tool)"
+                        .to_owned(),
+                ));
+            }
+            let loaded = match format {
+                RobotFormat::Urdf => urdf::load_file(&path, urdf).map(|u| u.robot),
+                RobotFormat::Yaml => Robot::from_yaml_file(&path),
+            };
+            let robot = loaded.map_err(|e| {
                 if e.line().is_none() {
                     // unreadable, too large: say so where the scenario names it
                     r.err(node, format!("robot file {e}"))
