@@ -45,7 +45,8 @@ fn check_shows_the_chain_the_locked_joints_and_the_mass() {
     assert!(out.contains("locked:     panda_finger_joint1, panda_finger_joint2"), "{out}");
     // The masses of the file's inertials, summed here: links 1 to 7, link8
     // (none), the hand and both fingers move; link 0 is fixed.
-    let text = std::fs::read_to_string(workspace_dir().join("tests/data/urdf/panda.urdf")).expect("panda");
+    let text =
+        std::fs::read_to_string(workspace_dir().join("tests/data/urdf/panda.urdf")).expect("panda");
     let masses: Vec<f64> = text
         .match_indices("<mass value=\"")
         .map(|(i, m)| {
@@ -55,7 +56,10 @@ fn check_shows_the_chain_the_locked_joints_and_the_mass() {
         .collect();
     let total: f64 = masses.iter().sum();
     let base = masses[0];
-    assert!(out.contains(&format!("total mass: {:.3} kg moving (+ {base:.3} kg", total - base)), "{out}");
+    assert!(
+        out.contains(&format!("total mass: {:.3} kg moving (+ {base:.3} kg", total - base)),
+        "{out}"
+    );
 }
 
 #[test]
@@ -79,7 +83,8 @@ fn urdf_options_are_refused_with_a_yaml_file() {
 
 #[test]
 fn a_nonphysical_inertia_is_refused_or_accepted_with_a_warning() {
-    let text = std::fs::read_to_string(workspace_dir().join("tests/data/urdf/ur5.urdf")).expect("ur5");
+    let text =
+        std::fs::read_to_string(workspace_dir().join("tests/data/urdf/ur5.urdf")).expect("ur5");
     // Break the forearm's triangle inequality: izz far above ixx + iyy.
     let start = text.find("<link name=\"forearm_link\">").expect("forearm");
     let at = start + text[start..].find("izz=\"").expect("izz") + 5;
@@ -90,7 +95,10 @@ fn a_nonphysical_inertia_is_refused_or_accepted_with_a_warning() {
     let path = path.to_str().expect("utf-8");
     let (code, _, err) = robodyn(&["check", path]);
     assert_eq!(code, 1);
-    assert!(err.contains("the inertia of link \"forearm_link\" breaks the triangle inequality"), "{err}");
+    assert!(
+        err.contains("the inertia of link \"forearm_link\" breaks the triangle inequality"),
+        "{err}"
+    );
     let (code, out, err) = robodyn(&["check", path, "--accept-nonphysical-inertia"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("warning: the inertia of link \"forearm_link\""), "{out}");
@@ -101,14 +109,26 @@ fn eval_and_generate_take_a_urdf() {
     let states = temp_dir().join("states.json");
     std::fs::write(&states, r#"{"states": [{"q": [0.1, -0.4, 0.7, 0.2, -0.3, 0.5], "qd": [0.3, 0.1, -0.2, 0.4, 0.0, 0.1], "qdd": [1, -1, 0.5, 0, 2, -0.5]}]}"#)
         .expect("write");
-    let (code, out, err) =
-        robodyn(&["eval", "tests/data/urdf/ur5.urdf", "--tool", "tool0", "--states", states.to_str().expect("utf-8")]);
+    let (code, out, err) = robodyn(&[
+        "eval",
+        "tests/data/urdf/ur5.urdf",
+        "--tool",
+        "tool0",
+        "--states",
+        states.to_str().expect("utf-8"),
+    ]);
     assert_eq!(code, 0, "{err}");
     let value: serde_json::Value = serde_json::from_str(&out).expect("JSON");
-    let tau: Vec<f64> =
-        value["states"][0]["tau"].as_array().expect("tau").iter().map(|v| v.as_f64().expect("number")).collect();
+    let tau: Vec<f64> = value["states"][0]["tau"]
+        .as_array()
+        .expect("tau")
+        .iter()
+        .map(|v| v.as_f64().expect("number"))
+        .collect();
     let options = UrdfOptions { tool: Some("tool0".into()), ..UrdfOptions::default() };
-    let robot = urdf::load_file(workspace_dir().join("tests/data/urdf/ur5.urdf"), &options).expect("ur5").robot;
+    let robot = urdf::load_file(workspace_dir().join("tests/data/urdf/ur5.urdf"), &options)
+        .expect("ur5")
+        .robot;
     let q = robodyn::nalgebra::SVector::<f64, 6>::from([0.1, -0.4, 0.7, 0.2, -0.3, 0.5]);
     let qd = robodyn::nalgebra::SVector::<f64, 6>::from([0.3, 0.1, -0.2, 0.4, 0.0, 0.1]);
     let qdd = robodyn::nalgebra::SVector::<f64, 6>::from([1.0, -1.0, 0.5, 0.0, 2.0, -0.5]);
@@ -117,7 +137,8 @@ fn eval_and_generate_take_a_urdf() {
     let (code, out, err) = robodyn(&["generate", "tests/data/urdf/ur5.urdf", "--stats"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.starts_with("ur5 (6 joints, tests/data/urdf/ur5.urdf)"), "{out}");
-    let (code, out, err) = robodyn(&["generate", "tests/data/urdf/panda.urdf", "--tip", "panda_link8"]);
+    let (code, out, err) =
+        robodyn(&["generate", "tests/data/urdf/panda.urdf", "--tip", "panda_link8"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("pub struct Panda;"), "{out}");
 }
@@ -125,8 +146,14 @@ fn eval_and_generate_take_a_urdf() {
 #[test]
 fn convert_writes_a_urdf_that_loads_back() {
     let out_path = temp_dir().join("puma560.urdf");
-    let (code, out, err) =
-        robodyn(&["convert", "robots/puma560.yaml", "--to", "urdf", "-o", out_path.to_str().expect("utf-8")]);
+    let (code, out, err) = robodyn(&[
+        "convert",
+        "robots/puma560.yaml",
+        "--to",
+        "urdf",
+        "-o",
+        out_path.to_str().expect("utf-8"),
+    ]);
     assert_eq!(code, 0, "{err}");
     assert!(out.is_empty());
     let text = std::fs::read_to_string(&out_path).expect("written");

@@ -28,7 +28,10 @@ const STATES: usize = 20;
 
 fn read_json(path: &std::path::Path) -> Value {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| {
-        panic!("{}: {e} (written by `bash benches/pinocchio/run.sh urdf-reference`)", path.display())
+        panic!(
+            "{}: {e} (written by `bash benches/pinocchio/run.sh urdf-reference`)",
+            path.display()
+        )
     });
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
@@ -69,11 +72,19 @@ fn reference(dir: &str, name: &str, options: &UrdfOptions, dof: usize) -> (Value
     assert_eq!(data["dof"], dof, "{name}: dof");
     assert_eq!(data["versions"]["pinocchio"], "4.1.0", "{name}: Pinocchio version");
     assert_eq!(data["count"], STATES, "{name}: count");
-    let joints: Vec<&str> =
-        data["joints"].as_array().expect("joints").iter().map(|j| j.as_str().expect("name")).collect();
+    let joints: Vec<&str> = data["joints"]
+        .as_array()
+        .expect("joints")
+        .iter()
+        .map(|j| j.as_str().expect("name"))
+        .collect();
     assert_eq!(loaded.robot.joint_names, joints, "{name}: the chain's joints");
-    let locked: Vec<&str> =
-        data["locked"].as_array().expect("locked").iter().map(|j| j.as_str().expect("name")).collect();
+    let locked: Vec<&str> = data["locked"]
+        .as_array()
+        .expect("locked")
+        .iter()
+        .map(|j| j.as_str().expect("name"))
+        .collect();
     assert_eq!(loaded.locked, locked, "{name}: locked joints");
     assert_eq!(data["tip"].as_str(), loaded.chain.last().map(String::as_str), "{name}: tip");
     assert_eq!(data["tool"].as_str(), Some(loaded.tool.as_str()), "{name}: tool");
@@ -104,7 +115,12 @@ fn check<const N: usize>(
             TOLERANCE,
             &what("M"),
         );
-        assert_close(&dynamics.coriolis(&q, &qd), &vector::<N>(&s["V"], "V"), TOLERANCE, &what("V"));
+        assert_close(
+            &dynamics.coriolis(&q, &qd),
+            &vector::<N>(&s["V"], "V"),
+            TOLERANCE,
+            &what("V"),
+        );
         assert_close(&dynamics.gravity(&q), &vector::<N>(&s["G"], "G"), TOLERANCE, &what("G"));
         let pose = kinematics.tool_pose(&q);
         let rotation: Matrix3<f64> = matrix::<3, 3>(&s["tool_pose"]["rotation"], "rotation");

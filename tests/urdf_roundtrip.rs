@@ -86,8 +86,13 @@ robodyn_testkit::with_bundled_robots!(roundtrip);
 #[test]
 fn motor_inertia_is_what_the_urdf_leaves_out() {
     let yaml = robot("puma560");
-    let options = UrdfOptions { tool: Some("tool".to_owned()), gravity: Some(yaml.gravity), ..UrdfOptions::default() };
-    let loaded = urdf::load(&urdf::to_urdf(&yaml, "puma560.yaml"), "puma560.urdf", &options).expect("loads");
+    let options = UrdfOptions {
+        tool: Some("tool".to_owned()),
+        gravity: Some(yaml.gravity),
+        ..UrdfOptions::default()
+    };
+    let loaded =
+        urdf::load(&urdf::to_urdf(&yaml, "puma560.yaml"), "puma560.urdf", &options).expect("loads");
     let with_motors = NewtonEuler::<6>::new(&yaml).expect("6");
     let from_urdf = NewtonEuler::<6>::new(&loaded.robot).expect("6");
     let q = Rng::new(3).vector::<6>(1.0);
@@ -97,7 +102,9 @@ fn motor_inertia_is_what_the_urdf_leaves_out() {
     assert!(reflected.iter().all(|&r| r > 0.0));
     assert_close(
         &difference,
-        &robodyn::nalgebra::SMatrix::<f64, 6, 6>::from_diagonal(&robodyn::nalgebra::SVector::from_column_slice(&reflected)),
+        &robodyn::nalgebra::SMatrix::<f64, 6, 6>::from_diagonal(
+            &robodyn::nalgebra::SVector::from_column_slice(&reflected),
+        ),
         1e-12,
         "M difference",
     );

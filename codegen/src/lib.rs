@@ -419,7 +419,10 @@ pub fn generate(path: impl AsRef<Path>) -> Result<String, GenerateError> {
 
 /// [`generate`] with a URDF's options ([`load_with`]).
 #[cfg(feature = "format")]
-pub fn generate_with(path: impl AsRef<Path>, options: &UrdfOptions) -> Result<String, GenerateError> {
+pub fn generate_with(
+    path: impl AsRef<Path>,
+    options: &UrdfOptions,
+) -> Result<String, GenerateError> {
     let path = path.as_ref();
     let name = path.display().to_string();
     let robot = load_with(path, &name, options)?;

@@ -25,7 +25,8 @@ fn check(text: &str, options: &UrdfOptions, ok: &mut usize, err: &mut usize) {
             for j in &r.joints {
                 let l = &j.link;
                 let i = l.inertia;
-                let numbers = [l.mass, l.com[0], l.com[1], l.com[2], i.xx, i.yy, i.zz, i.xy, i.xz, i.yz];
+                let numbers =
+                    [l.mass, l.com[0], l.com[1], l.com[2], i.xx, i.yy, i.zz, i.xy, i.xz, i.yz];
                 assert!(numbers.iter().all(|x| x.is_finite()), "{text:?}");
                 assert!(l.mass >= 0.0);
                 assert!(j.origin.xyz.iter().chain(&j.origin.rpy).all(|x| x.is_finite()));
@@ -60,7 +61,7 @@ fn thousands_of_broken_inputs() {
     let options = UrdfOptions { tip: Some("panda_link8".to_owned()), ..UrdfOptions::default() };
     let (mut ok, mut err) = (0usize, 0usize);
     let mut count = 0usize;
-    let mut rng = Rng::new(0x5EED_0F_0DD);
+    let mut rng = Rng::new(0x0005_EED0_F0DD);
 
     // 1. truncations: every 5th byte of the Panda (about 3,000 inputs)
     let bytes = panda.as_bytes();
@@ -94,10 +95,35 @@ fn thousands_of_broken_inputs() {
 
     // 3. a hostile value spliced over a random attribute value
     const VALUES: &[&str] = &[
-        "nan", "inf", "-inf", "1e999", "-1", "0 0 0", "1 1 1", "", " ", "1 2", "1 2 3 4", "x",
-        "0x10", "1e-320", "-0", "fixed", "floating", "planar", "continuous", "prismatic", "world",
-        "base_link", "&amp;", "1.57079632679 0 0", "3.14159265359 0 0", "0 0 1", "0 0 -1",
-        "0.70710678 0.70710678 0", "99999999999999999999999999999999999999999",
+        "nan",
+        "inf",
+        "-inf",
+        "1e999",
+        "-1",
+        "0 0 0",
+        "1 1 1",
+        "",
+        " ",
+        "1 2",
+        "1 2 3 4",
+        "x",
+        "0x10",
+        "1e-320",
+        "-0",
+        "fixed",
+        "floating",
+        "planar",
+        "continuous",
+        "prismatic",
+        "world",
+        "base_link",
+        "&amp;",
+        "1.57079632679 0 0",
+        "3.14159265359 0 0",
+        "0 0 1",
+        "0 0 -1",
+        "0.70710678 0.70710678 0",
+        "99999999999999999999999999999999999999999",
     ];
     let values: Vec<usize> = ur5.match_indices("=\"").map(|(i, _)| i + 2).collect();
     for _ in 0..1000 {
@@ -110,13 +136,39 @@ fn thousands_of_broken_inputs() {
 
     // 4. random junk from URDF's words and XML punctuation
     const WORDS: &[&str] = &[
-        "<robot name=\"r\">", "</robot>", "<link name=\"a\">", "<link name=\"b\"/>", "</link>",
-        "<joint name=\"j\" type=\"revolute\">", "<joint name=\"k\" type=\"fixed\">", "</joint>",
-        "<parent link=\"a\"/>", "<child link=\"b\"/>", "<child link=\"a\"/>", "<parent link=\"b\"/>",
-        "<axis xyz=\"0 0 1\"/>", "<origin xyz=\"1 0 0\" rpy=\"0 1.5707963 0\"/>", "<inertial>",
-        "</inertial>", "<mass value=\"1\"/>", "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>",
-        "<mimic joint=\"j\"/>", "<!--", "-->", "<![CDATA[", "]]>", "<?xml version=\"1.0\"?>", "&lt;",
-        "&#1;", "<", ">", "/", "\"", "=", " ", "\n",
+        "<robot name=\"r\">",
+        "</robot>",
+        "<link name=\"a\">",
+        "<link name=\"b\"/>",
+        "</link>",
+        "<joint name=\"j\" type=\"revolute\">",
+        "<joint name=\"k\" type=\"fixed\">",
+        "</joint>",
+        "<parent link=\"a\"/>",
+        "<child link=\"b\"/>",
+        "<child link=\"a\"/>",
+        "<parent link=\"b\"/>",
+        "<axis xyz=\"0 0 1\"/>",
+        "<origin xyz=\"1 0 0\" rpy=\"0 1.5707963 0\"/>",
+        "<inertial>",
+        "</inertial>",
+        "<mass value=\"1\"/>",
+        "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>",
+        "<mimic joint=\"j\"/>",
+        "<!--",
+        "-->",
+        "<![CDATA[",
+        "]]>",
+        "<?xml version=\"1.0\"?>",
+        "&lt;",
+        "&#1;",
+        "<",
+        ">",
+        "/",
+        "\"",
+        "=",
+        " ",
+        "\n",
     ];
     for _ in 0..1500 {
         let mut t = String::new();
@@ -162,7 +214,8 @@ fn large_inputs_stay_fast() {
     assert_eq!(loaded.chain.len(), n);
     assert!(started.elapsed().as_secs() < 60, "{:?}", started.elapsed());
 
-    let deep = format!("<robot name=\"r\">{}{}</robot>", "<a>".repeat(50_000), "</a>".repeat(50_000));
+    let deep =
+        format!("<robot name=\"r\">{}{}</robot>", "<a>".repeat(50_000), "</a>".repeat(50_000));
     let mut ok = 0;
     let mut err = 0;
     check(&deep, &UrdfOptions::default(), &mut ok, &mut err);

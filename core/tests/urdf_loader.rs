@@ -198,7 +198,12 @@ fn locked_joints_are_fixed_at_zero() {
     let mut rng = Rng::new(5);
     for _ in 0..20 {
         let (q, qd, qdd) = (rng.vector::<2>(1.0), rng.vector::<2>(1.0), rng.vector::<2>(1.0));
-        assert_close(&a.inverse_dynamics(&q, &qd, &qdd), &b.inverse_dynamics(&q, &qd, &qdd), 0.0, "tau");
+        assert_close(
+            &a.inverse_dynamics(&q, &qd, &qdd),
+            &b.inverse_dynamics(&q, &qd, &qdd),
+            0.0,
+            "tau",
+        );
     }
     // Beyond the tip, a tool through the locked joint is not rigidly attached.
     let options = UrdfOptions { tool: Some("finger".to_owned()), ..tip("fore") };
@@ -275,7 +280,8 @@ fn names_are_sanitised_for_type_names() {
 #[test]
 fn joint_types_refused() {
     for kind in ["floating", "planar"] {
-        let text = arm("").replace(r#"name="j1" type="revolute""#, &format!(r#"name="j1" type="{kind}""#));
+        let text =
+            arm("").replace(r#"name="j1" type="revolute""#, &format!(r#"name="j1" type="{kind}""#));
         refused_value(&text, "<joint name=\"j1\"", "type", "fixed-base chains only");
     }
     let text = arm("").replace(r#"name="j1" type="revolute""#, r#"name="j1" type="spherical""#);
@@ -285,7 +291,8 @@ fn joint_types_refused() {
 #[test]
 fn tree_shape_refused() {
     // A second parent.
-    let extra = r#"<joint name="again" type="fixed"><parent link="base"/><child link="fore"/></joint>"#;
+    let extra =
+        r#"<joint name="again" type="fixed"><parent link="base"/><child link="fore"/></joint>"#;
     let text = arm(extra);
     refused_with_value(&text, &none(), "<child link=\"fore\"/></joint>", "link", "");
     let e = load(&text, &none()).expect_err("two parents");
@@ -301,9 +308,16 @@ fn tree_shape_refused() {
     let text = arm("").replace(r#"<child link="fore"/>"#, r#"<child link="forearm"/>"#);
     refused_value(&text, "<child link=\"forearm", "link", "no link named \"forearm\"");
     // Duplicates.
-    refused_value(&arm(r#"<link name="upper"/>"#), "<link name=\"upper\"/>", "name", "a second link named");
+    refused_value(
+        &arm(r#"<link name="upper"/>"#),
+        "<link name=\"upper\"/>",
+        "name",
+        "a second link named",
+    );
     // No movable joint.
-    let text = arm("").replace(r#"type="revolute""#, r#"type="fixed""#).replace(r#"type="prismatic""#, r#"type="fixed""#);
+    let text = arm("")
+        .replace(r#"type="revolute""#, r#"type="fixed""#)
+        .replace(r#"type="prismatic""#, r#"type="fixed""#);
     refused_at(&text, &none(), "<robot", 0, "no movable joint");
 }
 
@@ -313,7 +327,13 @@ fn tip_and_tool_refused() {
     let options = UrdfOptions { tool: Some("hand".to_owned()), ..none() };
     refused_at(&arm(""), &options, "<robot", 0, "the tool link \"hand\" is not a link");
     let options = UrdfOptions { tool: Some("upper".to_owned()), ..none() };
-    refused_at(&arm(""), &options, "<link name=\"upper\"", 0, "not rigidly attached to the tip \"fore\"");
+    refused_at(
+        &arm(""),
+        &options,
+        "<link name=\"upper\"",
+        0,
+        "not rigidly attached to the tip \"fore\"",
+    );
     refused_at(&arm(""), &tip("base"), "<link name=\"base\"", 0, "no movable joint between");
 }
 
@@ -322,7 +342,12 @@ fn axes_refused() {
     let text = arm("").replace(r#"<axis xyz="1 0 0"/>"#, r#"<axis xyz="0 0 0"/>"#);
     refused_value(&text, "<axis xyz=\"0 0 0", "xyz", "zero axis");
     let text = arm("").replace(r#"<axis xyz="1 0 0"/>"#, r#"<axis xyz="1 1 0"/>"#);
-    refused_value(&text, "<axis xyz=\"1 1 0", "xyz", "must be a unit vector (within 1e-6), its length is 1.4142135623730951");
+    refused_value(
+        &text,
+        "<axis xyz=\"1 1 0",
+        "xyz",
+        "must be a unit vector (within 1e-6), its length is 1.4142135623730951",
+    );
     let text = arm("").replace(r#"<axis xyz="1 0 0"/>"#, r#"<axis xyz="1 0"/>"#);
     refused_value(&text, "<axis xyz=\"1 0\"", "xyz", "must be 3 numbers, found 2");
 }
@@ -330,13 +355,23 @@ fn axes_refused() {
 #[test]
 fn numbers_refused() {
     let text = arm("").replace(r#"<mass value="2"/>"#, r#"<mass value="-2"/>"#);
-    refused_value(&text, "<mass value=\"-2", "value", "the mass of link \"upper\" must be >= 0 kg, found -2");
+    refused_value(
+        &text,
+        "<mass value=\"-2",
+        "value",
+        "the mass of link \"upper\" must be >= 0 kg, found -2",
+    );
     for bad in ["nan", "inf", "-infinity", "1e999"] {
         let text = arm("").replace(r#"xyz="0 0 0.3""#, &format!(r#"xyz="0 {bad} 0.3""#));
         refused_value(&text, &format!("<origin xyz=\"0 {bad}"), "xyz", "must be finite");
     }
     let text = arm("").replace(r#"<mass value="2"/>"#, r#"<mass value="two"/>"#);
-    refused_value(&text, "<mass value=\"two", "value", "<mass value> must be a number, found \"two\"");
+    refused_value(
+        &text,
+        "<mass value=\"two",
+        "value",
+        "<mass value> must be a number, found \"two\"",
+    );
     let text = arm("").replace(r#"lower="-3" upper="3""#, r#"lower="3" upper="-3""#);
     refused_at(&text, &none(), "<limit lower=\"3\"", 0, "limit lower 3 > upper -3");
     let text = arm("").replace(r#"damping="0.5""#, r#"damping="-0.5""#);
@@ -361,10 +396,8 @@ fn missing_attributes_refused() {
 
 #[test]
 fn impossible_inertia_refused_or_warned() {
-    let text = arm("").replace(
-        r#"ixx="0.01" iyy="0.02" izz="0.02""#,
-        r#"ixx="0.01" iyy="0.02" izz="0.05""#,
-    );
+    let text = arm("")
+        .replace(r#"ixx="0.01" iyy="0.02" izz="0.02""#, r#"ixx="0.01" iyy="0.02" izz="0.05""#);
     let message = "the inertia of link \"upper\" breaks the triangle inequality xx + yy >= zz";
     refused_at(&text, &none(), "<inertia ixx=\"0.01\" iyy=\"0.02\" izz=\"0.05\"", 0, message);
     let options = UrdfOptions { accept_nonphysical_inertia: true, ..none() };
@@ -375,13 +408,20 @@ fn impossible_inertia_refused_or_warned() {
 
 #[test]
 fn documents_that_are_no_urdf_refused() {
-    refused_at("<sdf version=\"1.6\"/>", &none(), "<sdf", 0, "root element is <robot>, found <sdf>");
+    refused_at(
+        "<sdf version=\"1.6\"/>",
+        &none(),
+        "<sdf",
+        0,
+        "root element is <robot>, found <sdf>",
+    );
     let text = "<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n  <xacro:macro name=\"m\"/>\n</robot>";
     refused_at(text, &none(), "<xacro:macro", 0, "expand the file with `xacro` first");
     let e = load("<robot name=\"r\">\n  <link name=\"a\">\n</robot>", &none()).expect_err("XML");
     assert!(e.message().starts_with("XML: "), "{e}");
     assert_eq!(e.line(), Some(3), "{e}");
-    let e = load("<!DOCTYPE robot [<!ENTITY a \"b\">]><robot name=\"r\"/>", &none()).expect_err("DTD");
+    let e =
+        load("<!DOCTYPE robot [<!ENTITY a \"b\">]><robot name=\"r\"/>", &none()).expect_err("DTD");
     assert!(e.message().starts_with("XML: "), "{e}");
     refused_at("<robot name=\"r\"/>", &none(), "<robot", 0, "the robot has no <link>");
 }

@@ -228,7 +228,8 @@ mod tests {
 
     #[test]
     fn urdf_arguments() {
-        let urdf = |arguments: &str| syn::parse_str::<Arguments>(arguments).map(|a| a.urdf).unwrap();
+        let urdf =
+            |arguments: &str| syn::parse_str::<Arguments>(arguments).map(|a| a.urdf).unwrap();
         let u = urdf(r#""panda.urdf", tip = "panda_link8", tool = "panda_hand_tcp", crate = "rd""#);
         assert_eq!(u.tip.as_deref(), Some("panda_link8"));
         assert_eq!(u.tool.as_deref(), Some("panda_hand_tcp"));

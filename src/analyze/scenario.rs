@@ -6,11 +6,11 @@
 //! rules and messages (through [`robodyn::loader::yaml`]).
 
 use robodyn::analysis::Load;
+use robodyn::loader::urdf::{self, UrdfOptions};
 use robodyn::loader::yaml::{self, found, joint_dim, num, quote, Dim, Fields, Kind, Node, Reader};
+use robodyn::loader::RobotFormat;
 use robodyn::nalgebra::Vector3;
 use robodyn::trajectory::{ProfileSpec, TrajectoryError};
-use robodyn::loader::urdf::{self, UrdfOptions};
-use robodyn::loader::RobotFormat;
 use robodyn::{LoadError, Pose, Robot};
 use std::path::{Path, PathBuf};
 
@@ -253,7 +253,8 @@ fn load_robot(
                 }
                 Ok(_) => {}
             }
-            let format = RobotFormat::of(&path).map_err(|e| r.err(node, format!("robot: {}", e.message())))?;
+            let format = RobotFormat::of(&path)
+                .map_err(|e| r.err(node, format!("robot: {}", e.message())))?;
             if let (RobotFormat::Yaml, Some(key)) = (format, urdf_key) {
                 return Err(r.err(
                     key,

@@ -22,7 +22,12 @@ pub fn check(path: &Path, options: &UrdfOptions) -> Result<String, String> {
         format!("{} (at zero, their links merged)", loaded.locked.join(", "))
     };
     let _ = writeln!(out, "locked:     {locked}");
-    let _ = writeln!(out, "total mass: {:.3} kg moving (+ {:.3} kg fixed to the root)", robot.total_mass(), loaded.base_mass);
+    let _ = writeln!(
+        out,
+        "total mass: {:.3} kg moving (+ {:.3} kg fixed to the root)",
+        robot.total_mass(),
+        loaded.base_mass
+    );
     let g = robot.gravity;
     let _ = writeln!(out, "gravity:    {} {} {} m/s² (root link frame)", g[0], g[1], g[2]);
     let _ = writeln!(

@@ -158,7 +158,8 @@ pub fn load(text: &str, file: &str, options: &UrdfOptions) -> Result<UrdfRobot, 
     if text.len() > MAX_FILE_BYTES {
         return Err(LoadError::nowhere(file, too_large(text.len())));
     }
-    let parsing = ParsingOptions { allow_dtd: false, nodes_limit: MAX_NODES, ..ParsingOptions::default() };
+    let parsing =
+        ParsingOptions { allow_dtd: false, nodes_limit: MAX_NODES, ..ParsingOptions::default() };
     let doc = Document::parse_with_options(text, parsing).map_err(|e| {
         let pos = e.pos();
         let message = e.to_string();
@@ -227,10 +228,7 @@ impl<'a> Reader<'a, '_> {
 
     fn required(&self, node: Node<'a, 'a>, attr: &str) -> R<&'a str> {
         node.attribute(attr).ok_or_else(|| {
-            self.err(
-                node,
-                format!("<{}> needs the attribute `{attr}`", node.tag_name().name()),
-            )
+            self.err(node, format!("<{}> needs the attribute `{attr}`", node.tag_name().name()))
         })
     }
 
@@ -245,7 +243,11 @@ impl<'a> Reader<'a, '_> {
             self.err_attr(node, attr, format!("{what} must be a number, found {}", quote(text)))
         })?;
         if !v.is_finite() {
-            return Err(self.err_attr(node, attr, format!("{what} must be finite, found {}", num(v))));
+            return Err(self.err_attr(
+                node,
+                attr,
+                format!("{what} must be finite, found {}", num(v)),
+            ));
         }
         Ok(v)
     }
@@ -308,10 +310,7 @@ impl<'a> Reader<'a, '_> {
         if root.tag_name().name() != "robot" {
             return Err(self.err(
                 root,
-                format!(
-                    "a URDF's root element is <robot>, found <{}>",
-                    root.tag_name().name()
-                ),
+                format!("a URDF's root element is <robot>, found <{}>", root.tag_name().name()),
             ));
         }
         self.refuse_xacro(root)?;
@@ -431,7 +430,8 @@ impl<'a> Reader<'a, '_> {
             let Some(Some(j)) = parent_joint.get(link) else { continue };
             let Some(joint) = joints.get(*j) else { continue };
             let parent_carrier = carrier.get(joint.parent).copied().flatten();
-            let parent_frame = in_carrier.get(joint.parent).copied().unwrap_or(Transform::identity());
+            let parent_frame =
+                in_carrier.get(joint.parent).copied().unwrap_or(Transform::identity());
             let parent_rigid = rigid.get(joint.parent).copied().unwrap_or(false);
             let (c, t, r) = if on_chain.get(*j) == Some(&true) {
                 body_joints.push(*j);
@@ -495,10 +495,7 @@ impl<'a> Reader<'a, '_> {
                 let Some(&t) = link_index.get(name.as_str()) else {
                     return Err(self.err(
                         root,
-                        format!(
-                            "the tool link {} is not a link of this robot",
-                            quote(name)
-                        ),
+                        format!("the tool link {} is not a link of this robot", quote(name)),
                     ));
                 };
                 if carrier.get(t) != carrier.get(tip) || rigid.get(t) != Some(&true) {
@@ -554,8 +551,7 @@ impl<'a> Reader<'a, '_> {
     /// xacro elements mean the file is a template, not a URDF yet.
     fn refuse_xacro(&self, root: Node) -> R<()> {
         let xacro = root.descendants().find(|n| {
-            n.is_element()
-                && n.tag_name().namespace().is_some_and(|ns| ns.contains("xacro"))
+            n.is_element() && n.tag_name().namespace().is_some_and(|ns| ns.contains("xacro"))
         });
         match xacro {
             Some(n) => Err(self.err(
@@ -595,7 +591,8 @@ impl<'a> Reader<'a, '_> {
             None => Inertia::default(),
         };
         if let Err(problem) = inertia::check(&i) {
-            let message = inertia_message(&format!("the inertia of link {}", quote(name)), &i, problem);
+            let message =
+                inertia_message(&format!("the inertia of link {}", quote(name)), &i, problem);
             if self.options.accept_nonphysical_inertia {
                 self.warnings.push(message);
             } else {
@@ -720,13 +717,18 @@ impl<'a> Reader<'a, '_> {
                 }
                 limits.position = Some([lo, hi]);
             }
-            for (attr, slot) in [("velocity", &mut limits.velocity), ("effort", &mut limits.effort)] {
+            for (attr, slot) in [("velocity", &mut limits.velocity), ("effort", &mut limits.effort)]
+            {
                 if let Some(v) = self.number(l, attr)? {
                     if v < 0.0 {
                         return Err(self.err_attr(
                             l,
                             attr,
-                            format!("joint {}: limit {attr} must be >= 0, found {}", quote(name), num(v)),
+                            format!(
+                                "joint {}: limit {attr} must be >= 0, found {}",
+                                quote(name),
+                                num(v)
+                            ),
                         ));
                     }
                     *slot = (v > 0.0).then_some(v);
@@ -735,13 +737,19 @@ impl<'a> Reader<'a, '_> {
         }
         let mut friction = Friction::default();
         if let (false, Some(d)) = (kind == Kind::Fixed, Self::child(node, "dynamics")) {
-            for (attr, slot) in [("damping", &mut friction.viscous), ("friction", &mut friction.coulomb)] {
+            for (attr, slot) in
+                [("damping", &mut friction.viscous), ("friction", &mut friction.coulomb)]
+            {
                 if let Some(v) = self.number(d, attr)? {
                     if v < 0.0 {
                         return Err(self.err_attr(
                             d,
                             attr,
-                            format!("joint {}: dynamics {attr} must be >= 0, found {}", quote(name), num(v)),
+                            format!(
+                                "joint {}: dynamics {attr} must be >= 0, found {}",
+                                quote(name),
+                                num(v)
+                            ),
                         ));
                     }
                     *slot = v;
@@ -752,7 +760,12 @@ impl<'a> Reader<'a, '_> {
         Ok(JointData { name, kind, parent, child, origin, axis, limits, friction, mimic })
     }
 
-    fn root_link(&self, root: Node, links: &[LinkData], parent_joint: &[Option<usize>]) -> R<usize> {
+    fn root_link(
+        &self,
+        root: Node,
+        links: &[LinkData],
+        parent_joint: &[Option<usize>],
+    ) -> R<usize> {
         let roots: Vec<usize> =
             parent_joint.iter().enumerate().filter(|(_, p)| p.is_none()).map(|(i, _)| i).collect();
         match roots.as_slice() {
@@ -810,7 +823,9 @@ impl<'a> Reader<'a, '_> {
         }
         let leaves: Vec<usize> = joints
             .iter()
-            .filter(|j| j.kind != Kind::Fixed && !movable_below.get(j.child).copied().unwrap_or(true))
+            .filter(|j| {
+                j.kind != Kind::Fixed && !movable_below.get(j.child).copied().unwrap_or(true)
+            })
             .map(|j| j.child)
             .collect();
         match leaves.as_slice() {
@@ -917,8 +932,7 @@ fn is_identity(t: &Transform<f64>) -> bool {
 /// A transform as translation and roll-pitch-yaw (`R = Rz(yaw) Ry(pitch) Rx(roll)`).
 pub(crate) fn pose_of(t: &Transform<f64>) -> Pose {
     let r = &t.rotation;
-    let (r00, r01, r10, r11, r20, r21, r22) =
-        (r.m11, r.m12, r.m21, r.m22, r.m31, r.m32, r.m33);
+    let (r00, r01, r10, r11, r20, r21, r22) = (r.m11, r.m12, r.m21, r.m22, r.m31, r.m32, r.m33);
     let rpy = if r20 <= -1.0 + 4.0 * f64::EPSILON {
         // pitch = +pi/2: only roll - yaw is determined; yaw = 0.
         [libm::atan2(r01, r11), core::f64::consts::FRAC_PI_2, 0.0]

@@ -98,9 +98,7 @@ pub fn to_urdf(robot: &Robot, source: &str) -> String {
             (JointType::Revolute, false) => "revolute",
         };
         out.push_str(&format!("  <joint name=\"{}\" type=\"{kind}\">\n", attr(name)));
-        out.push_str(&format!(
-            "    <parent link=\"{parent}\"/>\n    <child link=\"{link}\"/>\n"
-        ));
+        out.push_str(&format!("    <parent link=\"{parent}\"/>\n    <child link=\"{link}\"/>\n"));
         out.push_str(&origin(&pose_of(&joint_origin(body))));
         out.push_str("    <axis xyz=\"0 0 1\"/>\n");
         let lower_upper = match (continuous, joint.limits.position) {
@@ -154,10 +152,9 @@ fn joint_origin(body: &BodyModel) -> Transform<f64> {
                 translation: Vector3::zeros(),
             }
         }
-        JointMotion::Prismatic { offset } => Transform {
-            rotation: Matrix3::identity(),
-            translation: Vector3::new(0.0, 0.0, offset),
-        },
+        JointMotion::Prismatic { offset } => {
+            Transform { rotation: Matrix3::identity(), translation: Vector3::new(0.0, 0.0, offset) }
+        }
     };
     placement.then(&offset)
 }
