@@ -73,8 +73,8 @@ fn positioned_errors() {
             "unknown key",
             scenario(GOOD).replace("samples: 101", "sample: 101"),
             "8:1:",
-            "unknown key `sample` at the top level; expected one of: robot, base, path, \
-             profile, samples, loads (did you mean `samples`?)",
+            "unknown key `sample` at the top level; expected one of: robot, tip, tool, base, \
+             path, profile, samples, loads (did you mean `samples`?)",
         ),
         (
             "missing key",

@@ -15,7 +15,8 @@
 //!   generator traces fewer nonzeros for the same torques;
 //! - [`dynamics`]: the [`Dynamics`] trait and [`NewtonEuler`], the generic
 //!   run-time solver;
-//! - `loader` (feature `yaml`): [`Robot::from_yaml_file`].
+//! - `loader` (feature `yaml`): [`Robot::from_yaml_file`], [`Robot::from_urdf_file`],
+//!   [`Robot::from_file`] (by extension), `loader::urdf` (options, and the URDF writer).
 //!
 //! Units are SI throughout: m, kg, s, rad, N, N·m, kg·m².
 #![no_std]
