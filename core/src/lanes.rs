@@ -36,7 +36,7 @@ macro_rules! lanes {
             /// From the lanes' values.
             #[inline(always)]
             pub fn from_array(values: [$scalar; $lanes]) -> Self {
-                $name(<$simd>::new(values))
+                $name(<$simd>::from(values))
             }
 
             /// The lanes' values.
