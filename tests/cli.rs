@@ -149,6 +149,14 @@ fn generate_writes_code_and_counts_operations() {
     assert_eq!(stats["mass_matrix"]["trig"], 4);
     assert!(stats["gravity"]["trig"].as_u64().expect("trig") <= 5);
     assert!(stats["inverse_dynamics"]["total"].as_u64().expect("total") < 900);
+    // The forward dynamics emitted (M and L D L^T) is the cheaper of the
+    // two algorithms traced for a 6-joint arm (README, "Forward dynamics").
+    let total = |entry: &serde_json::Value| entry["total"].as_u64().expect("total");
+    let by_aba = total(&stats["not_emitted"]["forward_dynamics_by_articulated_bodies"]);
+    assert!(total(&stats["forward_dynamics"]) < by_aba, "ABA {by_aba}");
+    let (code, text, _) = robodyn(&["generate", "robots/puma560.yaml", "--stats"]);
+    assert_eq!(code, 0);
+    assert!(text.contains("forward dynamics by the articulated-body algorithm: "), "{text}");
 
     let (code, _, err) = robodyn(&["generate", "robots/puma560.yaml", "--json"]);
     assert_eq!(code, 2, "--json without --stats is a usage error: {err}");

@@ -8,6 +8,9 @@
 //!   `aba`, `computeMinverse`, `computeRNEADerivatives`) within 1e-9 of the
 //!   largest magnitude of each quantity;
 //! - the derivatives against central differences of `inverse_dynamics`;
+//! - the articulated-body algorithm (the O(n) alternative, not emitted)
+//!   against the mass-matrix solve on every robot and random robots, and
+//!   against Pinocchio's `aba`;
 //! - a free fall (friction off) through the generated forward dynamics keeps
 //!   kinetic plus potential energy within 1e-6 relative over 1 s at 1e-4 s.
 
@@ -115,6 +118,81 @@ fn random_robots_round_trip() {
         let robot = robodyn::Robot::from_yaml_str(&yaml, "random.yaml").expect("random robot");
         let generic = NewtonEuler::<6>::new(&robot).expect("six joints");
         check_robot::<6, _>(&generic, &format!("random{index}"), index, 20);
+    }
+}
+
+/// `qdd` by [`robodyn::articulated_body`] on the generic solver's bodies.
+fn articulated<const N: usize>(
+    generic: &NewtonEuler<N>,
+    q: &SVector<f64, N>,
+    qd: &SVector<f64, N>,
+    tau: &SVector<f64, N>,
+) -> SVector<f64, N> {
+    let mut work = [robodyn::articulated_body::ArticulatedWork::new(); N];
+    let mut qdd = SVector::<f64, N>::zeros();
+    let bodies = generic.bodies();
+    let gravity = generic.gravity_in_base();
+    let (q, qd, tau) = (q.as_slice(), qd.as_slice(), tau.as_slice());
+    robodyn::articulated_body::forward_dynamics(
+        bodies,
+        gravity,
+        q,
+        qd,
+        tau,
+        &mut work,
+        qdd.as_mut_slice(),
+    );
+    qdd
+}
+
+/// The articulated-body algorithm against the mass-matrix solve and the
+/// inverse dynamics it must undo.
+fn check_articulated<const N: usize>(generic: &NewtonEuler<N>, what: &str, seed: u64) {
+    let mut rng = Rng::new(seed);
+    for _ in 0..100 {
+        let q = rng.vector::<N>(std::f64::consts::PI);
+        let qd = rng.vector::<N>(2.0);
+        let qdd = rng.vector::<N>(5.0);
+        let tau = generic.inverse_dynamics(&q, &qd, &qdd);
+        let by_aba = articulated(generic, &q, &qd, &tau);
+        assert_close(&by_aba, &qdd, 1e-9, &format!("{what}: ABA∘ID"));
+        let by_ldlt = generic.forward_dynamics(&q, &qd, &tau);
+        assert_close(&by_aba, &by_ldlt, 1e-9, &format!("{what}: ABA against M^-1 (tau - b)"));
+    }
+}
+
+#[test]
+fn the_articulated_body_algorithm_agrees_with_the_mass_matrix_solve() {
+    macro_rules! each {
+        ($($name:ident => $type:ident, $n:literal, $file:literal;)*) => {$(
+            let generic = NewtonEuler::<$n>::new(&robot(stringify!($name))).expect("joints");
+            check_articulated(&generic, stringify!($name), 21);
+        )*};
+    }
+    with_bundled_robots!(each);
+    let mut rng = Rng::new(0xaba);
+    for index in 0..12 {
+        let convention = if index % 2 == 0 {
+            robodyn::Convention::Standard
+        } else {
+            robodyn::Convention::Modified
+        };
+        let yaml = rng.robot_yaml(&format!("random{index}"), convention, 6);
+        let robot = robodyn::Robot::from_yaml_str(&yaml, "random.yaml").expect("random robot");
+        check_articulated(&NewtonEuler::<6>::new(&robot).expect("six joints"), "random", index);
+    }
+    // And Pinocchio's own `aba` on the reference states.
+    for (name, generic) in [("puma560", NewtonEuler::<6>::new(&robot("puma560")).expect("6"))] {
+        let data = reference(name);
+        let mut batch = Batch::<6, 1>::new();
+        for state in data["states"].as_array().expect("states") {
+            let v = |key: &str| {
+                SVector::<f64, 6>::from_fn(|i, _| state[key][i].as_f64().expect("number"))
+            };
+            batch.ours.push(articulated(&generic, &v("q"), &v("qd"), &v("tau")));
+            batch.theirs.push(v("qdd_fd"));
+        }
+        batch.check(1e-9, &format!("{name}: ABA against Pinocchio's aba"));
     }
 }
 

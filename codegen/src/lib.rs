@@ -370,6 +370,42 @@ fn read_input(input: expr::Input, n: usize, body: &EmittedBody, runtime: &str) -
     )
 }
 
+/// Another algorithm for one of the generated functions, traced and
+/// counted as if emitted, so that the choice of the emitted one can be
+/// checked on any robot (`robodyn generate --stats` lists them).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Alternative {
+    /// what it is called in the listing (a key)
+    pub name: &'static str,
+    /// what it is, in words
+    pub description: &'static str,
+    /// the generated function it computes too
+    pub emitted_instead: &'static str,
+    /// its operations, as emitted code would have them
+    pub counts: OpCounts,
+}
+
+/// The algorithms not emitted: forward dynamics by the articulated-body
+/// algorithm, against the mass matrix and `L D L^T` solve that
+/// `forward_dynamics` emits.
+pub fn alternatives(robot: &Robot) -> Vec<Alternative> {
+    let chain = BodyChain::from_robot(robot);
+    let traced = trace_function(&chain, trace::Function::ForwardDynamicsByArticulatedBodies);
+    let body = emit_body(
+        &traced.graph,
+        &traced.outputs,
+        Outputs::Inline,
+        DEFAULT_RUNTIME_PATH,
+        Number::F64,
+    );
+    vec![Alternative {
+        name: "forward_dynamics_by_articulated_bodies",
+        description: "forward dynamics by the articulated-body algorithm",
+        emitted_instead: "forward_dynamics",
+        counts: body.counts,
+    }]
+}
+
 /// `puma560` -> `Puma560`, `seed_arm` -> `SeedArm`.
 pub fn type_name(robot: &str) -> String {
     robot

@@ -15,6 +15,7 @@
 //! traced like the rest (its sign a [`crate::expr::Node::Sign`]).
 
 use crate::expr::{trace, trace_onto, Graph, Input, NodeId, Sym};
+use robodyn_core::articulated_body::{self, ArticulatedWork};
 use robodyn_core::base_parameters;
 use robodyn_core::body::{BodyChain, BodyModel};
 use robodyn_core::crba::{self, CrbaWork};
@@ -52,6 +53,10 @@ pub enum Function {
     Friction,
     /// `qdd = M^-1 (tau - V - G - friction)`
     ForwardDynamics,
+    /// the same by the articulated-body algorithm
+    /// ([`robodyn_core::articulated_body`]): traced for comparison, not
+    /// emitted ([`crate::alternatives`])
+    ForwardDynamicsByArticulatedBodies,
     /// `M(q)^-1`, row-major
     MassMatrixInverse,
     /// `d tau / d q` then `d tau / d qd`, each row-major
@@ -128,6 +133,13 @@ pub fn trace_function(chain: &BodyChain, function: Function) -> Traced {
                 &mut scratch.work(),
                 &mut qdd,
             );
+            qdd
+        }),
+        Function::ForwardDynamicsByArticulatedBodies => rigid_body(bodies, |bodies, q| {
+            let (qd, tau) = (variables(Input::Velocity, n), variables(Input::Torque, n));
+            let mut work = vec![ArticulatedWork::<Sym>::new(); n];
+            let mut qdd = vec![Sym::zero(); n];
+            articulated_body::forward_dynamics(bodies, gravity, q, &qd, &tau, &mut work, &mut qdd);
             qdd
         }),
         Function::MassMatrixInverse => rigid_body(bodies, |bodies, q| {

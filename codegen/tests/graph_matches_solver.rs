@@ -165,6 +165,7 @@ proptest! {
         }
         let cases = [
             (Function::ForwardDynamics, qdd.clone()),
+            (Function::ForwardDynamicsByArticulatedBodies, qdd.clone()),
             (Function::MassMatrixInverse, inverse),
             (Function::InverseDynamicsDerivatives, derivatives),
             (Function::InverseDynamics, rigid.iter().zip(&friction).map(|(r, f)| r + f).collect()),
@@ -190,7 +191,9 @@ proptest! {
                 // factorisation of M, whose condition number a random robot
                 // with small inertias can make large.
                 let tol = match function {
-                    Function::ForwardDynamics | Function::MassMatrixInverse => 1e-7,
+                    Function::ForwardDynamics
+                    | Function::ForwardDynamicsByArticulatedBodies
+                    | Function::MassMatrixInverse => 1e-7,
                     _ => 1e-10,
                 };
                 prop_assert!(close(g, e, tol), "{:?}: graph {} vs solver {}", function, g, e);

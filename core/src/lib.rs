@@ -35,6 +35,7 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod articulated_body;
 pub mod base_parameters;
 pub mod body;
 pub mod crba;

@@ -8,6 +8,7 @@ use robodyn::kinematics::{Kinematics, ToolKinematics};
 use robodyn::loader::urdf::UrdfOptions;
 use robodyn::nalgebra::{SMatrix, SVector};
 use robodyn::{DynamicNewtonEuler, JointType, Robot};
+use robodyn_codegen::stats::OpCounts;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -203,16 +204,19 @@ pub fn generate(
     let robot = load_robot(robot_path, options)?;
     let generated = robodyn_codegen::GeneratedRobot::new(&robot, &written);
     let text = if stats {
+        let alternatives = robodyn_codegen::alternatives(&robot);
         if json {
             let mut map = serde_json::Map::new();
+            let entry = |c: OpCounts| {
+                json!({"add": c.add, "mul": c.mul, "div": c.div, "trig": c.trig,
+                       "neg": c.neg, "total": c.total()})
+            };
             for f in &generated.functions {
-                let c = f.counts;
-                map.insert(
-                    f.name.to_string(),
-                    json!({"add": c.add, "mul": c.mul, "div": c.div, "trig": c.trig,
-                           "neg": c.neg, "total": c.total()}),
-                );
+                map.insert(f.name.to_string(), entry(f.counts));
             }
+            let alternatives: serde_json::Map<String, Value> =
+                alternatives.iter().map(|a| (a.name.to_string(), entry(a.counts))).collect();
+            map.insert("not_emitted".to_string(), Value::Object(alternatives));
             serde_json::to_string_pretty(&Value::Object(map)).map_err(|e| e.to_string())? + "\n"
         } else {
             let mut out = format!(
@@ -230,6 +234,23 @@ pub fn generate(
                     c.div,
                     c.trig,
                     c.total()
+                );
+            }
+            out.push_str("\nnot emitted, traced for comparison:\n");
+            for a in &alternatives {
+                let c = a.counts;
+                let instead = generated.functions.iter().find(|f| f.name == a.emitted_instead);
+                let _ = writeln!(
+                    out,
+                    "{}: {} add, {} mul, {} div, {} trig, {} total (emitted `{}`: {})",
+                    a.description,
+                    c.add,
+                    c.mul,
+                    c.div,
+                    c.trig,
+                    c.total(),
+                    a.emitted_instead,
+                    instead.map_or(0, |f| f.counts.total())
                 );
             }
             out
