@@ -196,25 +196,6 @@ fn pinocchio_reference_generated_and_generic() {
     );
 }
 
-/// Potential energy `-sum g . (R_i h_i + m_i p_i)` from the body frames in
-/// the world (the generic kinematics), independent of the dynamics.
-fn potential_energy<const N: usize>(
-    bodies: &[robodyn::BodyModel; N],
-    gravity_world: &SVector<f64, 3>,
-    kinematics: &robodyn::kinematics::Kinematics<N>,
-    q: &SVector<f64, N>,
-) -> f64 {
-    let frames = kinematics.frames(q);
-    frames
-        .iter()
-        .zip(bodies)
-        .map(|(frame, body)| {
-            let h = frame.rotation * SVector::<f64, 3>::from(body.first_moment);
-            -gravity_world.dot(&(h + frame.translation.vector * body.mass))
-        })
-        .sum()
-}
-
 #[test]
 fn a_free_fall_keeps_its_energy_through_the_generated_forward_dynamics() {
     // The seed arm has no friction: with zero torque, kinetic plus potential
@@ -223,11 +204,11 @@ fn a_free_fall_keeps_its_energy_through_the_generated_forward_dynamics() {
     assert!(file.joints.iter().all(|j| j.friction.viscous == 0.0 && j.friction.coulomb == 0.0));
     let generated = seed_arm::SeedArm;
     let kinematics = robodyn::kinematics::Kinematics::<6>::from_robot(&file).expect("6 joints");
-    let bodies = *NewtonEuler::<6>::new(&file).expect("6 joints").bodies();
     let gravity = SVector::<f64, 3>::from(file.gravity);
+    // Potential energy from forward kinematics, independent of the dynamics.
     let energy = |q: &SVector<f64, 6>, qd: &SVector<f64, 6>| {
         0.5 * qd.dot(&(generated.mass_matrix(q) * qd))
-            + potential_energy(&bodies, &gravity, &kinematics, q)
+            + robodyn::simulation::potential_energy(&kinematics, &gravity, q)
     };
     let zero = SVector::<f64, 6>::zeros();
     let accel =

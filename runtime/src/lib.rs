@@ -22,6 +22,7 @@ pub use robodyn_core::*;
 pub mod analysis;
 pub mod batch;
 pub mod kinematics;
+pub mod simulation;
 pub mod trajectory;
 
 #[cfg(feature = "macros")]
