@@ -5,6 +5,8 @@
 //!
 //! - [`scenario`]: the scenario file (robot, base, path, profile, samples, loads);
 //! - [`bundled`]: the default scenario and the robots with generated dynamics;
+//! - [`dispatch`]: the robot's dynamics (generated or generic) and the
+//!   motion handed to a loop generic over the joint count;
 //! - [`run`]: the sampling loop over the runtime's `analysis` pieces;
 //! - [`report`]: the text table and the JSON;
 //! - [`output`], [`plot`]: `--out` CSVs and SVG/PNG plots;
@@ -22,6 +24,7 @@
 //! nothing in the dynamics. The report says which ran, and why.
 
 pub mod bundled;
+pub mod dispatch;
 pub mod output;
 pub mod plot;
 pub mod progress;
@@ -30,15 +33,16 @@ pub mod run;
 pub mod scenario;
 
 use bundled::BundledRobot;
+use dispatch::{Failure, PathJob};
 use output::Recorder;
 use progress::Progress;
-use robodyn::analysis::{JointPathSampler, LineSampler, PathError, PathFailure};
-use robodyn::kinematics::{IkError, Kinematics, SphericalWristIk, ToolKinematics};
+use robodyn::analysis::{PathError, PathFailure, PathSampler};
+use robodyn::kinematics::{IkError, SphericalWristIk, ToolKinematics};
 use robodyn::model::JointLimits;
 use robodyn::nalgebra::{Rotation3, SVector, Vector3};
-use robodyn::trajectory::{CartesianLine, JointLine, Profile, ProfileSpec};
-use robodyn::{Dynamics, NewtonEuler, Pose, Robot};
-use run::{Context, JointPath, LoadResult, RunError};
+use robodyn::trajectory::{CartesianLine, Profile};
+use robodyn::{Dynamics, Pose, Robot};
+use run::{Context, JointPath, LoadResult};
 use scenario::{Elbow, PathSpec, RobotResolver, RobotSource, Scenario};
 use std::path::{Path, PathBuf};
 
@@ -98,9 +102,9 @@ impl Motion {
     }
 }
 
-/// Runs `robodyn analyze`; returns what to print on stdout.
-pub fn analyze(scenario: Option<&Path>, json: bool, out: Option<&Path>) -> Result<String, String> {
-    let scenario = match scenario {
+/// Reads the scenario file, or the bundled default scenario without one.
+pub fn load_scenario(path: Option<&Path>) -> Result<Scenario, String> {
+    match path {
         Some(path) => scenario::load_file(path),
         None => {
             let seed = bundled::seed_arm();
@@ -115,14 +119,16 @@ pub fn analyze(scenario: Option<&Path>, json: bool, out: Option<&Path>) -> Resul
             )
         }
     }
-    .map_err(|e| e.to_string())?;
+    .map_err(|e| e.to_string())
+}
 
+/// Runs `robodyn analyze`; returns what to print on stdout.
+pub fn analyze(scenario: Option<&Path>, json: bool, out: Option<&Path>) -> Result<String, String> {
+    let scenario = load_scenario(scenario)?;
     let robot = scenario.mounted_robot();
     let solver = choose_solver(&scenario);
     let motion = build_motion(&scenario, &robot)?;
-    let loads: Vec<_> = scenario.loads.iter().map(|l| l.load).collect();
     let names: Vec<String> = scenario.loads.iter().map(|l| l.name.clone()).collect();
-    let limits: Vec<JointLimits> = robot.joints.iter().map(|j| j.limits).collect();
     let types: Vec<_> = robot.joints.iter().map(|j| j.joint_type).collect();
 
     let slugs = output::slugs(&names);
@@ -130,19 +136,7 @@ pub fn analyze(scenario: Option<&Path>, json: bool, out: Option<&Path>) -> Resul
         Some(dir) => Some(Recorder::new(dir, &slugs, &types, scenario.samples)?),
         None => None,
     };
-    let mut progress = Progress::new(scenario.samples, "robodyn analyze");
-    let ctx = Context {
-        loads: &loads,
-        gravity_world: Vector3::from(robot.gravity),
-        samples: scenario.samples,
-        limits: &limits,
-        recorder: recorder.as_mut(),
-        progress: &mut progress,
-    };
-    let results = execute(&robot, &solver, &motion, scenario.profile.spec, ctx)
-        .map_err(|e| run_error(&scenario, &robot, e))?;
-    drop(progress);
-    report::check_finite(&results)?;
+    let results = run_analysis(&scenario, &robot, &solver, &motion, recorder.as_mut())?;
 
     let mut files: Vec<PathBuf> = Vec::new();
     if let (Some(dir), Some(rec)) = (out, recorder.as_mut()) {
@@ -175,7 +169,37 @@ pub fn analyze(scenario: Option<&Path>, json: bool, out: Option<&Path>) -> Resul
     }
 }
 
-fn robot_file(s: &Scenario) -> String {
+/// The analysis of `scenario` (its robot mounted as `robot`, run with
+/// `solver` along `motion`): per load, the statistics; every sample also
+/// to `recorder`, if given. A progress bar on a terminal for long runs.
+pub fn run_analysis(
+    scenario: &Scenario,
+    robot: &Robot,
+    solver: &Solver,
+    motion: &Motion,
+    recorder: Option<&mut Recorder>,
+) -> Result<Vec<LoadResult>, String> {
+    let loads: Vec<_> = scenario.loads.iter().map(|l| l.load).collect();
+    let limits: Vec<JointLimits> = robot.joints.iter().map(|j| j.limits).collect();
+    let mut progress = Progress::new(scenario.samples, "robodyn analyze");
+    let ctx = Context {
+        loads: &loads,
+        gravity_world: Vector3::from(robot.gravity),
+        samples: scenario.samples,
+        limits: &limits,
+        recorder,
+        progress: &mut progress,
+    };
+    let results =
+        dispatch::with_path(robot, solver, motion, scenario.profile.spec, AnalyzeJob { ctx })
+            .map_err(|e| run_error(scenario, robot, e))?;
+    drop(progress);
+    report::check_finite(&results)?;
+    Ok(results)
+}
+
+/// The robot file as the report names it.
+pub fn robot_file(s: &Scenario) -> String {
     match &s.robot_source {
         RobotSource::File(p) => p.display().to_string(),
         RobotSource::Bundled { name, .. } => (*name).to_owned(),
@@ -214,7 +238,8 @@ pub fn choose_solver(s: &Scenario) -> Solver {
     }
 }
 
-fn build_motion(s: &Scenario, robot: &Robot) -> Result<Motion, String> {
+/// The scenario's motion, checked (a located error otherwise).
+pub fn build_motion(s: &Scenario, robot: &Robot) -> Result<Motion, String> {
     let e = |err: &robodyn::trajectory::TrajectoryError| {
         s.profile.error(s, s.path_pos, err).to_string()
     };
@@ -342,12 +367,11 @@ pub fn start_configuration(
 }
 
 /// Why a run failed, as the one error line.
-fn run_error(s: &Scenario, robot: &Robot, e: Failure) -> String {
+pub fn run_error(s: &Scenario, robot: &Robot, e: Failure) -> String {
     match e {
-        Failure::Message(m) => m,
+        Failure::Message(m) | Failure::Output(m) => m,
         Failure::AtPath(m) => s.error(s.path_pos, m).to_string(),
-        Failure::Run(RunError::Output(m)) => m,
-        Failure::Run(RunError::Path(p)) => {
+        Failure::Path(p) => {
             let mut message = format!("the path cannot be run: {p}");
             if p.unreachable_by().is_some() {
                 let b = robot.base.xyz.map(|x| x * 1e3);
@@ -361,125 +385,24 @@ fn run_error(s: &Scenario, robot: &Robot, e: Failure) -> String {
             }
             s.error(s.path_pos, message).to_string()
         }
+        Failure::Simulation(e) => e.to_string(),
     }
 }
 
-/// A run failure before or during the loop.
-pub enum Failure {
-    /// a complete message
-    Message(String),
-    /// a message about the scenario's path
-    AtPath(String),
-    Run(RunError),
+/// The analysis loop ([`run::run`]) as a job for [`dispatch::with_path`].
+struct AnalyzeJob<'a> {
+    ctx: Context<'a>,
 }
 
-impl From<RunError> for Failure {
-    fn from(e: RunError) -> Self {
-        Failure::Run(e)
-    }
-}
+impl PathJob for AnalyzeJob<'_> {
+    type Output = Vec<LoadResult>;
 
-impl From<PathError> for Failure {
-    fn from(e: PathError) -> Self {
-        Failure::Run(RunError::Path(e))
-    }
-}
-
-fn generic<const N: usize>(robot: &Robot) -> Result<NewtonEuler<N>, Failure> {
-    NewtonEuler::<N>::new(robot).map_err(|e| Failure::Message(e.to_string()))
-}
-
-fn kinematics<const N: usize>(robot: &Robot) -> Result<Kinematics<N>, Failure> {
-    Kinematics::<N>::from_robot(robot).map_err(|e| Failure::Message(e.to_string()))
-}
-
-fn line_with<D: Dynamics<6>>(
-    dynamics: &D,
-    ik: &SphericalWristIk,
-    line: &CartesianLine,
-    start: SVector<f64, 6>,
-    ctx: Context<'_>,
-) -> Result<Vec<LoadResult>, Failure> {
-    Ok(run::run(dynamics, &mut LineSampler::new(line, ik, &start), ctx)?)
-}
-
-/// A joint path on generated dynamics and kinematics (`robot` implements
-/// both) or on the generic ones.
-fn joint_with<const N: usize, D: Dynamics<N>, K: ToolKinematics<N>>(
-    dynamics: &D,
-    kinematics: &K,
-    path: &JointPath,
-    spec: ProfileSpec,
-    ctx: Context<'_>,
-) -> Result<Vec<LoadResult>, Failure> {
-    let end = |v: &[f64]| SVector::<f64, N>::from_fn(|i, _| v.get(i).copied().unwrap_or(0.0));
-    let line = JointLine::new(&end(&path.from), &end(&path.to), spec)
-        .map_err(|e| Failure::AtPath(e.to_string()))?;
-    Ok(run::run(dynamics, &mut JointPathSampler::new(&line, kinematics), ctx)?)
-}
-
-/// Runs the motion with the chosen dynamics: the joint count is dispatched
-/// to the const generic `N` here (1 to [`MAX_JOINTS`]).
-fn execute(
-    robot: &Robot,
-    solver: &Solver,
-    motion: &Motion,
-    spec: ProfileSpec,
-    ctx: Context<'_>,
-) -> Result<Vec<LoadResult>, Failure> {
-    let generated = match solver {
-        Solver::Generated(b) => Some(b.name),
-        Solver::Generic(_) => None,
-    };
-    match motion {
-        Motion::Line { line, elbow } => {
-            let kin = kinematics::<6>(robot)?;
-            let ik = SphericalWristIk::new(&kin).map_err(|e| {
-                Failure::AtPath(format!("path.line cannot be run on `{}`: {e}", robot.name))
-            })?;
-            let start = start_configuration(&ik, line, *elbow, &Vector3::from(robot.gravity))?;
-            match generated {
-                Some("seed_arm") => line_with(&bundled::SeedArm, &ik, line, start, ctx),
-                Some("puma560") => line_with(&bundled::Puma560, &ik, line, start, ctx),
-                _ => line_with(&generic::<6>(robot)?, &ik, line, start, ctx),
-            }
-        }
-        Motion::Joint(path) => {
-            macro_rules! generated {
-                ($($name:literal => $ty:ident, $n:literal;)*) => {
-                    match generated {
-                        $(Some($name) if robot.dof() == $n => {
-                            let robot = &bundled::$ty;
-                            return joint_with::<$n, _, _>(robot, robot, path, spec, ctx)
-                        })*
-                        _ => {}
-                    }
-                };
-            }
-            generated! {
-                "planar2" => Planar2, 2;
-                "seed_arm3" => SeedArm3, 3;
-                "seed_arm" => SeedArm, 6;
-                "puma560" => Puma560, 6;
-                "ur5" => Ur5, 6;
-                "panda_mdh" => PandaMdh, 7;
-                "chain12" => Chain12, 12;
-            }
-            macro_rules! by_dof {
-                ($($n:literal)*) => {
-                    match robot.dof() {
-                        $($n => {
-                            let kin = kinematics::<$n>(robot)?;
-                            joint_with::<$n, _, _>(&generic::<$n>(robot)?, &kin, path, spec, ctx)
-                        })*
-                        n => Err(Failure::Message(format!(
-                            "the robot `{}` has {n} joints; analyze runs 1 to {MAX_JOINTS}",
-                            robot.name
-                        ))),
-                    }
-                };
-            }
-            by_dof!(1 2 3 4 5 6 7 8 9 10 11 12)
-        }
+    fn run<const N: usize, D: Dynamics<N>, K: ToolKinematics<N>, P: PathSampler<N>>(
+        self,
+        dynamics: &D,
+        _kinematics: &K,
+        path: &mut P,
+    ) -> Result<Vec<LoadResult>, Failure> {
+        Ok(run::run(dynamics, path, self.ctx)?)
     }
 }

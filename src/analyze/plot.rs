@@ -63,7 +63,7 @@ struct Chart {
     file: String,
     title: String,
     y_label: String,
-    lines: Vec<(String, Vec<(f64, f64)>)>,
+    lines: Vec<Line>,
     path3d: Option<Path3d>,
 }
 
@@ -245,6 +245,29 @@ fn write_chart(dir: &Path, chart: &Chart) -> Result<Vec<PathBuf>, String> {
         }
     }
     Ok(vec![svg, png])
+}
+
+/// One named series of points `(t, y)`.
+pub type Line = (String, Vec<(f64, f64)>);
+
+/// Writes one chart of `lines` against time as `dir/{file}.svg` and
+/// `.png` (for other commands' plots); returns the files.
+pub fn write_lines(
+    dir: &Path,
+    file: &str,
+    title: &str,
+    y_label: &str,
+    lines: Vec<Line>,
+) -> Result<Vec<PathBuf>, String> {
+    register_font()?;
+    let chart = Chart {
+        file: file.to_owned(),
+        title: title.to_owned(),
+        y_label: y_label.to_owned(),
+        lines,
+        path3d: None,
+    };
+    write_chart(dir, &chart)
 }
 
 /// Writes every plot into `dir`; returns the files.

@@ -23,6 +23,8 @@ pub struct Progress {
     start: Instant,
     last_draw: Option<Instant>,
     label: String,
+    /// what is counted, plural
+    unit: &'static str,
 }
 
 impl Progress {
@@ -39,7 +41,14 @@ impl Progress {
             start: Instant::now(),
             last_draw: None,
             label: label.to_owned(),
+            unit: "samples",
         }
+    }
+
+    /// Counting `unit` (plural) rather than samples.
+    pub fn counting(mut self, unit: &'static str) -> Self {
+        self.unit = unit;
+        self
     }
 
     /// `done` samples are finished.
@@ -68,10 +77,11 @@ impl Progress {
         let mut err = std::io::stderr().lock();
         let _ = write!(
             err,
-            "\r\x1b[2K{} [{bar}] {:>3}% {done}/{} samples, {:.0} s left",
+            "\r\x1b[2K{} [{bar}] {:>3}% {done}/{} {}, {:.0} s left",
             self.label,
             (fraction * 100.0) as u32,
             self.total,
+            self.unit,
             remaining.as_secs_f64().ceil()
         );
         let _ = err.flush();

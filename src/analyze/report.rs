@@ -78,15 +78,15 @@ fn limit_name(kind: LimitKind) -> &'static str {
 }
 
 /// One column of a text table.
-struct Col {
-    group: String,
-    head: String,
-    cells: Vec<String>,
+pub struct Col {
+    pub group: String,
+    pub head: String,
+    pub cells: Vec<String>,
 }
 
 /// Renders columns under spanning group labels; the first column is
 /// left-aligned, the others right-aligned.
-fn render(cols: &[Col]) -> String {
+pub fn render(cols: &[Col]) -> String {
     let len = |s: &str| s.chars().count();
     let mut widths: Vec<usize> = cols
         .iter()
@@ -157,7 +157,7 @@ fn render(cols: &[Col]) -> String {
 
 /// The revolute unit, the prismatic one, or both (`"rad | m"`), for the
 /// joint types `robot` has: the label of a quantity in joint space.
-pub(super) fn joint_unit(robot: &Robot, revolute: &str, prismatic: &str) -> String {
+pub(crate) fn joint_unit(robot: &Robot, revolute: &str, prismatic: &str) -> String {
     let has = |kind: JointType| robot.joints.iter().any(|j| j.joint_type == kind);
     match (has(JointType::Revolute), has(JointType::Prismatic)) {
         (true, true) => format!("{revolute} | {prismatic}"),
@@ -188,7 +188,7 @@ fn deg3(v: &[f64; 3]) -> String {
 }
 
 /// `0.00` rather than `-0.00`.
-fn fixed(v: f64, decimals: usize) -> String {
+pub fn fixed(v: f64, decimals: usize) -> String {
     let s = format!("{v:.decimals$}");
     if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
         s[1..].to_owned()
@@ -293,7 +293,8 @@ impl Report<'_> {
         parts.join("\n           ")
     }
 
-    fn joint_labels(&self) -> Vec<String> {
+    /// ` 1 waist`, ...: the first column of the tables.
+    pub fn joint_labels(&self) -> Vec<String> {
         self.robot
             .joint_names
             .iter()
@@ -306,8 +307,9 @@ impl Report<'_> {
             .collect()
     }
 
-    /// The text report.
-    pub fn text(&self) -> String {
+    /// The lines that say what ran: scenario, robot, base, dynamics, path,
+    /// profile, samples, loads.
+    pub fn header(&self) -> String {
         let s = self.scenario;
         let r = self.robot;
         let mut out = String::new();
@@ -339,6 +341,13 @@ impl Report<'_> {
             duration / (s.samples - 1) as f64 * 1e3
         );
         let _ = writeln!(out, "loads:     {}", self.loads_text());
+        out
+    }
+
+    /// The text report.
+    pub fn text(&self) -> String {
+        let r = self.robot;
+        let mut out = self.header();
         out.push('\n');
 
         let labels = self.joint_labels();
@@ -429,6 +438,11 @@ impl Report<'_> {
 
     /// The JSON report.
     pub fn json(&self) -> Result<String, String> {
+        finish_json(self.value())
+    }
+
+    /// The JSON report as a value.
+    pub fn value(&self) -> Value {
         let r = self.robot;
         let s = self.scenario;
         let p = self.motion.profile();
@@ -499,7 +513,7 @@ impl Report<'_> {
                 })
             })
             .collect();
-        let value = json!({
+        json!({
             "scenario": s.file,
             "robot": r.name,
             "robot_file": self.robot_file,
@@ -518,13 +532,18 @@ impl Report<'_> {
             },
             "loads": loads,
             "files": self.files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>(),
-        });
-        if let Some(where_) = first_non_number(&value, "") {
-            return Err(format!("internal error: a non-finite value in the report at {where_}"));
-        }
-        let value = positive_zero(value);
-        serde_json::to_string_pretty(&value).map(|s| s + "\n").map_err(|e| e.to_string())
+        })
     }
+}
+
+/// A JSON report as text: an error if any value is not a finite number
+/// (NaN and infinities would be `null`), `-0.0` printed as `0.0`.
+pub fn finish_json(value: Value) -> Result<String, String> {
+    if let Some(where_) = first_non_number(&value, "") {
+        return Err(format!("internal error: a non-finite value in the report at {where_}"));
+    }
+    let value = positive_zero(value);
+    serde_json::to_string_pretty(&value).map(|s| s + "\n").map_err(|e| e.to_string())
 }
 
 /// `-0.0` printed as `0.0`.

@@ -8,6 +8,7 @@
 use robodyn::analysis::Load;
 use robodyn::loader::yaml::{self, found, joint_dim, num, quote, Dim, Fields, Kind, Node, Reader};
 use robodyn::nalgebra::Vector3;
+use robodyn::simulation;
 use robodyn::trajectory::{ProfileSpec, TrajectoryError};
 use robodyn::{LoadError, Pose, Robot};
 use std::path::{Path, PathBuf};
@@ -17,12 +18,13 @@ pub const DEFAULT_SAMPLES: usize = 2001;
 /// Most samples accepted.
 pub const MAX_SAMPLES: usize = 100_000_000;
 
-const TOP_KEYS: &[&str] = &["robot", "base", "path", "profile", "samples", "loads"];
+const TOP_KEYS: &[&str] = &["robot", "base", "path", "profile", "samples", "loads", "simulation"];
 const PATH_KEYS: &[&str] = &["line", "joint"];
 const LINE_KEYS: &[&str] = &["from", "to", "elbow"];
 const JOINT_KEYS: &[&str] = &["from", "to"];
 const PROFILE_KEYS: &[&str] = &["kind", "duration", "peak_speed", "peak_acceleration"];
 const LOAD_KEYS: &[&str] = &["name", "payload", "tool_force", "tool_moment"];
+const SIMULATION_KEYS: &[&str] = &["step", "natural_frequency", "damping"];
 const KINDS: &str = "two_segment_quintic, quintic, trapezoidal, triangular";
 
 /// A position in the scenario file (1-based line and column).
@@ -106,6 +108,34 @@ impl ProfileInput {
     }
 }
 
+/// The `simulation` section (`robodyn simulate`; `analyze` reads and
+/// ignores it), with where each value is.
+#[derive(Clone, Copy, Debug)]
+pub struct SimulationInput {
+    /// the fixed RK4 step asked for, s
+    pub step: f64,
+    /// the controller's natural frequency `w`, rad/s (`Kp = w²`)
+    pub natural_frequency: f64,
+    /// its damping ratio `zeta` (`Kd = 2 zeta w`)
+    pub damping: f64,
+    /// the `simulation` mapping, if given
+    pub pos: Option<Pos>,
+    /// the `step` value, if given
+    pub step_pos: Option<Pos>,
+}
+
+impl Default for SimulationInput {
+    fn default() -> Self {
+        SimulationInput {
+            step: simulation::DEFAULT_STEP,
+            natural_frequency: simulation::DEFAULT_NATURAL_FREQUENCY,
+            damping: simulation::DEFAULT_DAMPING,
+            pos: None,
+            step_pos: None,
+        }
+    }
+}
+
 /// A loaded scenario file.
 #[derive(Clone, Debug)]
 pub struct Scenario {
@@ -123,6 +153,7 @@ pub struct Scenario {
     pub profile: ProfileInput,
     pub samples: usize,
     pub loads: Vec<NamedLoad>,
+    pub simulation: SimulationInput,
 }
 
 impl Scenario {
@@ -192,6 +223,11 @@ pub fn load_str(
         None => vec![NamedLoad { name: "unloaded".to_owned(), load: Load::NONE }],
     };
 
+    let simulation = match f.get("simulation") {
+        Some(n) => read_simulation(&r, n)?,
+        None => SimulationInput::default(),
+    };
+
     Ok(Scenario {
         file: file.to_owned(),
         robot_source,
@@ -202,6 +238,7 @@ pub fn load_str(
         profile,
         samples,
         loads,
+        simulation,
     })
 }
 
@@ -428,6 +465,22 @@ fn read_samples(r: &Reader<'_>, n: &Node) -> Result<usize, LoadError> {
     }
     // a whole number in [2, MAX_SAMPLES]: exact
     Ok(v as usize)
+}
+
+fn read_simulation(r: &Reader<'_>, n: &Node) -> Result<SimulationInput, LoadError> {
+    let f = r.fields(n, "simulation", SIMULATION_KEYS)?;
+    let mut input = SimulationInput { pos: Some(Pos::of(n)), ..SimulationInput::default() };
+    if let Some(v) = f.get("step") {
+        input.step = r.bounded(v, &f.path("step"), Dim::Plain, true)?;
+        input.step_pos = Some(Pos::of(v));
+    }
+    if let Some(v) = f.get("natural_frequency") {
+        input.natural_frequency = r.bounded(v, &f.path("natural_frequency"), Dim::Plain, true)?;
+    }
+    if let Some(v) = f.get("damping") {
+        input.damping = r.bounded(v, &f.path("damping"), Dim::Plain, false)?;
+    }
+    Ok(input)
 }
 
 fn read_loads(r: &Reader<'_>, n: &Node) -> Result<Vec<NamedLoad>, LoadError> {
