@@ -5,11 +5,16 @@
 //! - `robodyn generate ROBOT.yaml [-o FILE] [--stats [--json]]`: specialised code;
 //! - `robodyn analyze [SCENARIO.yaml] [--json] [--out DIR]`: a robot along a
 //!   path under loads (the seed paper's Table 2), see [`analyze`];
+//! - `robodyn simulate [SCENARIO.yaml] [--json] [--out DIR]`: the scenario's
+//!   path run as a simulation under computed torque, and `robodyn simulate
+//!   --free ROBOT.yaml --duration T`: a free fall's energy drift, see
+//!   [`simulate`];
 //!
 //! Every failure is one line on stderr and exit status 1 (2 for bad arguments).
 
 mod analyze;
 mod commands;
+mod simulate;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -65,6 +70,41 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },
+    /// Run a scenario's path as a simulation: the robot, driven by a
+    /// computed-torque controller, integrated with RK4 under each load;
+    /// per-joint tracking error and the torques beside analyze's. With
+    /// --free, let a robot fall with zero torque and report the energy drift.
+    #[command(after_help = "Scenario format, `simulation` section: docs/scenario.md")]
+    Simulate {
+        /// the scenario file (default: the bundled scenarios/seed_paper.yaml)
+        #[arg(conflicts_with = "free")]
+        scenario: Option<PathBuf>,
+        /// print the results as JSON
+        #[arg(long)]
+        json: bool,
+        /// write the time series (CSV) and plots (SVG, PNG) here
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// let this robot fall from rest with zero torque and friction off
+        #[arg(long, value_name = "ROBOT.yaml", requires = "duration")]
+        free: Option<PathBuf>,
+        /// with --free: how long, s
+        #[arg(long, value_name = "T", requires = "free", allow_hyphen_values = true)]
+        duration: Option<f64>,
+        /// with --free: the fixed RK4 step, s (default 0.001)
+        #[arg(long, value_name = "H", requires = "free", allow_hyphen_values = true)]
+        step: Option<f64>,
+        /// with --free: the start configuration, one value per joint, rad or m
+        /// (default all 0)
+        #[arg(
+            long,
+            value_name = "Q1,Q2,...",
+            requires = "free",
+            value_delimiter = ',',
+            allow_hyphen_values = true
+        )]
+        start: Option<Vec<f64>>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -78,6 +118,18 @@ fn main() -> ExitCode {
         Command::Analyze { scenario, json, out } => {
             analyze::analyze(scenario.as_deref(), json, out.as_deref())
         }
+        Command::Simulate { scenario, json, out, free, duration, step, start } => match free {
+            Some(robot) => simulate::free(simulate::FreeArgs {
+                robot: &robot,
+                // clap requires --duration with --free
+                duration: duration.unwrap_or(f64::NAN),
+                step,
+                start: start.as_deref(),
+                json,
+                out: out.as_deref(),
+            }),
+            None => simulate::simulate(scenario.as_deref(), json, out.as_deref()),
+        },
     };
     match result {
         Ok(text) => {
