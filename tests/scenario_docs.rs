@@ -202,6 +202,7 @@ fn every_key_the_reader_takes_is_documented() {
         ("loads", format!("[{unknown}]")),
         ("loads", format!("[{{payload: {unknown}}}]")),
         ("loads", format!("[{{payload: {{mass: 1, inertia: {unknown}}}}}]")),
+        ("simulation", unknown.clone()),
     ];
     for (replace, value) in &cases {
         let keys = keys_taken(replace, value);
@@ -253,8 +254,10 @@ fn every_profile_kind_and_its_keys_are_documented() {
 #[test]
 fn analyze_help_and_readme_point_to_the_doc() {
     doc(); // exists
-    let help = ok(&run(&["analyze", "--help"]));
-    assert!(help.contains(DOC), "{help}");
+    for command in ["analyze", "simulate"] {
+        let help = ok(&run(&[command, "--help"]));
+        assert!(help.contains(DOC), "{command}: {help}");
+    }
     let readme = std::fs::read_to_string(Path::new(ROOT).join("README.md")).expect("README.md");
     assert!(readme.contains(&format!("({DOC})")), "README.md does not link {DOC}");
 }
