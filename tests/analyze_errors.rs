@@ -74,7 +74,7 @@ fn positioned_errors() {
             scenario(GOOD).replace("samples: 101", "sample: 101"),
             "8:1:",
             "unknown key `sample` at the top level; expected one of: robot, base, path, \
-             profile, samples, loads (did you mean `samples`?)",
+             profile, samples, loads, simulation (did you mean `samples`?)",
         ),
         (
             "missing key",
