@@ -13,6 +13,7 @@ use super::run::{JointPath, RunError};
 use super::{bundled, start_configuration, Motion, Solver, MAX_JOINTS};
 use robodyn::analysis::{JointPathSampler, LineSampler, PathError, PathSampler};
 use robodyn::kinematics::{Kinematics, SphericalWristIk, ToolKinematics};
+use robodyn::lanes::F64x4;
 use robodyn::nalgebra::{SVector, Vector3};
 use robodyn::simulation::SimulationError;
 use robodyn::trajectory::{JointLine, ProfileSpec};
@@ -67,10 +68,17 @@ pub fn kinematics<const N: usize>(robot: &Robot) -> Result<Kinematics<N>, Failur
     Kinematics::<N>::from_robot(robot).map_err(|e| Failure::Message(e.to_string()))
 }
 
+/// The dynamics a job gets: on numbers, and on four lanes of them (the
+/// analysis evaluates its samples in blocks, `robodyn::batch`). The
+/// generated code and the generic solver implement both.
+pub trait RunDynamics<const N: usize>: Dynamics<N> + Dynamics<N, F64x4> {}
+
+impl<const N: usize, D: Dynamics<N> + Dynamics<N, F64x4>> RunDynamics<N> for D {}
+
 /// Work on a robot's dynamics and tool kinematics, for any joint count.
 pub trait DynamicsJob {
     type Output;
-    fn run<const N: usize, D: Dynamics<N>, K: ToolKinematics<N>>(
+    fn run<const N: usize, D: RunDynamics<N>, K: ToolKinematics<N>>(
         self,
         dynamics: &D,
         kinematics: &K,
@@ -80,7 +88,7 @@ pub trait DynamicsJob {
 /// Work along a path: the dynamics, the tool kinematics and the path's samples.
 pub trait PathJob {
     type Output;
-    fn run<const N: usize, D: Dynamics<N>, K: ToolKinematics<N>, P: PathSampler<N>>(
+    fn run<const N: usize, D: RunDynamics<N>, K: ToolKinematics<N>, P: PathSampler<N>>(
         self,
         dynamics: &D,
         kinematics: &K,
@@ -146,7 +154,7 @@ struct JointPathJob<'a, J> {
 impl<J: PathJob> DynamicsJob for JointPathJob<'_, J> {
     type Output = J::Output;
 
-    fn run<const N: usize, D: Dynamics<N>, K: ToolKinematics<N>>(
+    fn run<const N: usize, D: RunDynamics<N>, K: ToolKinematics<N>>(
         self,
         dynamics: &D,
         kinematics: &K,

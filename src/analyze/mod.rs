@@ -33,7 +33,7 @@ pub mod run;
 pub mod scenario;
 
 use bundled::BundledRobot;
-use dispatch::{Failure, PathJob};
+use dispatch::{Failure, PathJob, RunDynamics};
 use output::Recorder;
 use progress::Progress;
 use robodyn::analysis::{PathError, PathFailure, PathSampler};
@@ -41,7 +41,7 @@ use robodyn::kinematics::{IkError, SphericalWristIk, ToolKinematics};
 use robodyn::model::JointLimits;
 use robodyn::nalgebra::{Rotation3, SVector, Vector3};
 use robodyn::trajectory::{CartesianLine, Profile};
-use robodyn::{Dynamics, Pose, Robot};
+use robodyn::{Pose, Robot};
 use run::{Context, JointPath, LoadResult};
 use scenario::{Elbow, PathSpec, RobotResolver, RobotSource, Scenario};
 use std::path::{Path, PathBuf};
@@ -397,7 +397,7 @@ struct AnalyzeJob<'a> {
 impl PathJob for AnalyzeJob<'_> {
     type Output = Vec<LoadResult>;
 
-    fn run<const N: usize, D: Dynamics<N>, K: ToolKinematics<N>, P: PathSampler<N>>(
+    fn run<const N: usize, D: RunDynamics<N>, K: ToolKinematics<N>, P: PathSampler<N>>(
         self,
         dynamics: &D,
         _kinematics: &K,

@@ -22,7 +22,7 @@
 pub mod output;
 pub mod report;
 
-use crate::analyze::dispatch::{self, DynamicsJob, Failure, PathJob};
+use crate::analyze::dispatch::{self, DynamicsJob, Failure, PathJob, RunDynamics};
 use crate::analyze::progress::Progress;
 use crate::analyze::scenario::{Pos, Scenario};
 use crate::analyze::{self, bundled, output::slugs, robot_file, Solver};
@@ -35,7 +35,7 @@ use robodyn::simulation::{
     step_count, DivergenceLimits, DivergenceReason, EnergyDrift, FreeMotion, Gains, JointTracking,
     SimulationError, State, Tracking, TrackingCase, DEFAULT_STEP, MAX_STEPS,
 };
-use robodyn::{Dynamics, JointType, Robot};
+use robodyn::{JointType, Robot};
 use std::path::{Path, PathBuf};
 
 /// RK4's stability limit on the negative real axis, `h w` (about 2.785):
@@ -75,7 +75,7 @@ struct TrackingJob<'a> {
 impl PathJob for TrackingJob<'_> {
     type Output = TrackingResult;
 
-    fn run<const N: usize, D: Dynamics<N>, K: ToolKinematics<N>, P: PathSampler<N>>(
+    fn run<const N: usize, D: RunDynamics<N>, K: ToolKinematics<N>, P: PathSampler<N>>(
         self,
         dynamics: &D,
         kinematics: &K,
@@ -293,7 +293,7 @@ struct FreeJob<'a> {
 impl DynamicsJob for FreeJob<'_> {
     type Output = FreeResult;
 
-    fn run<const N: usize, D: Dynamics<N>, K: ToolKinematics<N>>(
+    fn run<const N: usize, D: RunDynamics<N>, K: ToolKinematics<N>>(
         self,
         dynamics: &D,
         _tool_kinematics: &K,
@@ -339,7 +339,7 @@ pub struct FreeArgs<'a> {
 
 /// Runs `robodyn simulate --free`; returns what to print.
 pub fn free(args: FreeArgs<'_>) -> Result<String, String> {
-    let robot = Robot::from_yaml_file(args.robot).map_err(|e| e.to_string())?;
+    let robot = Robot::from_file(args.robot).map_err(|e| e.to_string())?;
     let duration = args.duration;
     if !(duration.is_finite() && duration > 0.0) {
         return Err(format!("--duration must be a finite number of seconds > 0, found {duration}"));
