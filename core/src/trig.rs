@@ -105,9 +105,9 @@ fn nearest_quadrant(x: f64) -> (f64, u64) {
 ///
 /// Generated code calls it once per function for all its joint angles
 /// (`let ([s1, s2, ..], [c1, c2, ..]) = sin_cos_n([q1, q2, ..])`). With an
-/// even `N` (the generator pads with `0.0`; with an odd one LLVM leaves the
-/// lanes scalar) the PUMA 560's generated mass matrix measured 49 ns instead
-/// of 70 and its gravity 22 ns instead of 38 (same machine, same states).
+/// even `N` (the generator pads with `0.0`): with an odd one LLVM leaves the
+/// lanes scalar, which made the PUMA 560's generated mass matrix and gravity
+/// measurably slower.
 #[inline(always)]
 pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];

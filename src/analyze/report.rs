@@ -427,12 +427,7 @@ impl Report<'_> {
                 let _ = writeln!(out, "  {name}: {v} (by {:.4})", v.excess());
             }
         }
-        if !self.files.is_empty() {
-            let _ = writeln!(out, "\nWrote {} files:", self.files.len());
-            for f in self.files {
-                let _ = writeln!(out, "  {}", f.display());
-            }
-        }
+        write_file_list(&mut out, self.files);
         out
     }
 
@@ -538,6 +533,16 @@ impl Report<'_> {
 
 /// A JSON report as text: an error if any value is not a finite number
 /// (NaN and infinities would be `null`), `-0.0` printed as `0.0`.
+/// The closing "Wrote N files:" list of a text report (nothing for none).
+pub fn write_file_list(out: &mut String, files: &[PathBuf]) {
+    if !files.is_empty() {
+        let _ = writeln!(out, "\nWrote {} files:", files.len());
+        for f in files {
+            let _ = writeln!(out, "  {}", f.display());
+        }
+    }
+}
+
 pub fn finish_json(value: Value) -> Result<String, String> {
     if let Some(where_) = first_non_number(&value, "") {
         return Err(format!("internal error: a non-finite value in the report at {where_}"));

@@ -3,7 +3,9 @@
 //! under `analyze`).
 
 use super::{FreeResult, TrackingResult};
-use crate::analyze::report::{finish_json, fixed, joint_unit, render, Col, Report};
+use crate::analyze::report::{
+    finish_json, fixed, joint_unit, render, write_file_list, Col, Report,
+};
 use crate::analyze::scenario::SimulationInput;
 use crate::analyze::Solver;
 use robodyn::analysis::JointStatistics;
@@ -206,12 +208,7 @@ impl TrackingReport<'_> {
                 let _ = writeln!(out, "{v}");
             }
         }
-        if !self.files.is_empty() {
-            let _ = writeln!(out, "\nWrote {} files:", self.files.len());
-            for f in self.files {
-                let _ = writeln!(out, "  {}", f.display());
-            }
-        }
+        write_file_list(&mut out, self.files);
         out
     }
 
@@ -353,12 +350,7 @@ impl FreeReport<'_> {
             sci(d.max_drift),
             d.max_drift_time
         );
-        if !self.files.is_empty() {
-            let _ = writeln!(out, "\nWrote {} files:", self.files.len());
-            for f in self.files {
-                let _ = writeln!(out, "  {}", f.display());
-            }
-        }
+        write_file_list(&mut out, self.files);
         out
     }
 

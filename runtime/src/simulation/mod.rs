@@ -12,11 +12,11 @@
 //!
 //! # Tracking
 //!
-//! [`Tracking::run`] follows a [`PathSampler`]'s reference `q_ref(t)`,
+//! [`Tracking::run`] follows a [`PathSampler`](crate::analysis::PathSampler)'s reference `q_ref(t)`,
 //! `qd_ref`, `qdd_ref` from the path's start state under the
-//! computed-torque law of [`controller`], the plant being the same loaded
+//! computed-torque law ([`Gains`]), the plant being the same loaded
 //! model as the controller's (a perfect model): for each [`TrackingCase`]
-//! (one [`Load`] each) the state is integrated with [`rk4_step`] at a
+//! (one [`Load`](crate::analysis::Load) each) the state is integrated with [`rk4_step`] at a
 //! fixed step over the path's duration, the controller evaluated at every
 //! stage (a continuous-time control law, not a sampled one). The reference
 //! is sampled once per time and shared by the loads: at each step's start
