@@ -187,3 +187,29 @@ fn a_scenario_runs_a_urdf_robot_with_its_tip() {
     assert_eq!(code, 1);
     assert!(err.contains("name the tip link"), "{err}");
 }
+
+/// The bar for the body chain of placed joints: the UR5's URDF
+/// generates code within 10 % of the operations of its D-H file, for every
+/// generated function (README, "Operation counts, URDF against D-H").
+#[test]
+fn the_ur5_urdf_generates_code_as_cheap_as_its_dh_file() {
+    let stats = |args: &[&str]| -> serde_json::Value {
+        let (code, out, err) = robodyn(args);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str(&out).expect("stats JSON")
+    };
+    let urdf =
+        stats(&["generate", "tests/data/urdf/ur5.urdf", "--tool", "tool0", "--stats", "--json"]);
+    let dh = stats(&["generate", "robots/ur5.yaml", "--stats", "--json"]);
+    let functions = dh.as_object().expect("functions");
+    let emitted: Vec<_> = functions.iter().filter(|(name, _)| *name != "not_emitted").collect();
+    assert!(emitted.len() >= 10, "{dh}");
+    for (function, counts) in emitted {
+        let total = |v: &serde_json::Value| v["total"].as_f64().expect("total");
+        let (from_urdf, from_dh) = (total(&urdf[function]), total(counts));
+        assert!(
+            from_urdf <= 1.10 * from_dh,
+            "{function}: {from_urdf} operations from the URDF against {from_dh} from the D-H file"
+        );
+    }
+}

@@ -33,6 +33,9 @@
 //!   that the joint's axis is its z axis (`A_i`, a rotation taking z to the
 //!   axis), so `F_i = A_{i-1}^T P_i A_i` and the link's inertia and the tool
 //!   are turned by `A_i^T` once.
+//!   Then each body frame slides along its own axis, tip first, to where
+//!   the next origin is closest ([`build_bodies`]: the offsets along
+//!   parallel axes meet in one frame, as a D-H table's `d` has them).
 //!
 //! One formulation for every convention means one Newton–Euler, one
 //! composite-rigid-body algorithm, one code generator.
@@ -332,7 +335,53 @@ pub fn build_bodies(
             coulomb: joint.friction.coulomb,
         };
     }
+    if convention == Convention::Placed {
+        if let Some(bodies) = bodies.get_mut(..count) {
+            slide_along_axes(bodies, &mut tool_in_body);
+        }
+    }
     tool_in_body
+}
+
+/// Moves each body frame along its own joint axis to where the next frame's
+/// origin (the tool's, for the last body) is closest, tip first, so that an
+/// offset along a joint axis is carried up the chain to the first joint
+/// whose axis it is not along.
+///
+/// A translation along a joint's axis commutes with the joint's motion,
+/// `Rz(q) Tz(c) = Tz(c) Rz(q)` (and `Tz(q) Tz(c)`), so it may sit on either
+/// side of it: body `i` at `c` further along its axis puts `F_i z c` into
+/// its own placement's origin, takes `c` off the next origin's z, and
+/// carries its inertia about the new origin. The dynamics and the tool do
+/// not change. This is what a D-H table does by construction (`d_i` sums
+/// the offsets along parallel axes), and what a URDF, whose link frames sit
+/// wherever the file's author put them, does not: the UR5's sideways
+/// offsets of 0.13585, -0.1197 and 0.093 m along its parallel shoulder,
+/// elbow and wrist axes become one, as in its D-H `d4`, and the Jacobian no
+/// longer needs the points in between.
+fn slide_along_axes(bodies: &mut [BodyModel], tool: &mut Transform<f64>) {
+    let mut next_origin_z = &mut tool.translation.z;
+    for body in bodies.iter_mut().rev() {
+        let c = core::mem::take(next_origin_z);
+        if c != 0.0 {
+            let shifted = BodyInertia::<f64>::constant(body.mass, body.first_moment, body.inertia)
+                .transformed(&Transform {
+                    rotation: Matrix3::identity(),
+                    translation: Vector3::new(0.0, 0.0, -c),
+                });
+            body.first_moment = shifted.first_moment.into();
+            body.inertia = shifted.rotational.entries();
+            // F_i Tz(c) = Tr(origin + R_F z c) R_F; R_F's z column is exact
+            // where its sines and cosines are snapped.
+            let axis = body.placement.rotation().column(2).into_owned();
+            for (o, a) in body.placement.origin.iter_mut().zip(axis.iter()) {
+                *o += a * c;
+            }
+        }
+        // (The first body's own origin is in the base frame, which has no
+        // axis to slide along: the loop ends there.)
+        next_origin_z = &mut body.placement.origin[2];
+    }
 }
 
 /// A whole robot as the algorithms see it, sized at run time.
