@@ -193,6 +193,19 @@ fn rows<const R: usize, const C: usize>(matrix: &SMatrix<f64, R, C>) -> Vec<Vec<
 }
 
 /// `robodyn generate`.
+/// `text` written to `output` (and nothing to print), or returned to be
+/// printed when there is no `output`.
+fn write_or_return(output: Option<&Path>, text: String) -> Result<String, String> {
+    match output {
+        Some(path) => {
+            std::fs::write(path, &text)
+                .map_err(|e| format!("{}: cannot write file: {e}", path.display()))?;
+            Ok(String::new())
+        }
+        None => Ok(text),
+    }
+}
+
 pub fn generate(
     robot_path: &Path,
     output: Option<&Path>,
@@ -258,12 +271,5 @@ pub fn generate(
     } else {
         generated.file().map_err(|e| e.to_string())?
     };
-    match output {
-        Some(path) => {
-            std::fs::write(path, &text)
-                .map_err(|e| format!("{}: cannot write file: {e}", path.display()))?;
-            Ok(String::new())
-        }
-        None => Ok(text),
-    }
+    write_or_return(output, text)
 }

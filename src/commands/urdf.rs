@@ -70,12 +70,5 @@ pub fn convert_to_urdf(robot_path: &Path, output: Option<&Path>) -> Result<Strin
         }
     };
     let text = urdf::to_urdf(&robot, &robot_path.display().to_string());
-    match output {
-        Some(path) => {
-            std::fs::write(path, &text)
-                .map_err(|e| format!("{}: cannot write file: {e}", path.display()))?;
-            Ok(String::new())
-        }
-        None => Ok(text),
-    }
+    super::write_or_return(output, text)
 }
