@@ -2,7 +2,8 @@
 //! reads, what it traces and what it returns. [`crate::GeneratedRobot`]
 //! emits the table's rows in order, one `impl` block per trait; a new
 //! function is a new row (and, if it traces something new, a new
-//! [`Function`]).
+//! [`Function`]). [`ALTERNATIVES`] lists the functions that are traced
+//! and written the same way but not emitted: other algorithms for a row.
 
 use crate::expr::Input;
 use crate::trace::Function;
@@ -80,7 +81,8 @@ pub struct FunctionSpec {
     pub name: &'static str,
     /// what it computes, opening its doc comment
     pub doc: &'static str,
-    /// the trait it belongs to
+    /// the trait it belongs to (for a row of [`ALTERNATIVES`], the trait
+    /// whose methods it is written like: generic over the same number type)
     pub trait_: Trait,
     /// its parameters after `&self`, in order, each a `&SVector<f64, N>`
     pub inputs: &'static [Input],
@@ -183,3 +185,32 @@ pub const FUNCTIONS: &[FunctionSpec] = &[
         shape: Shape::Vector(Dim::Fixed(6)),
     },
 ];
+
+/// Another algorithm for a row of [`FUNCTIONS`]: traced, counted and
+/// written as a row would be, but emitted by no trait implementation, so
+/// that the choice of the emitted one can be checked on any robot
+/// ([`crate::alternatives`]).
+#[derive(Clone, Copy, Debug)]
+pub struct AlternativeSpec {
+    /// the function, as a row of [`FUNCTIONS`]
+    pub function: FunctionSpec,
+    /// what it is, in words (`robodyn generate --stats` prints it)
+    pub description: &'static str,
+    /// the name of the row of [`FUNCTIONS`] that computes the same
+    pub emitted_instead: &'static str,
+}
+
+/// Every algorithm traced for comparison and not emitted.
+pub const ALTERNATIVES: &[AlternativeSpec] = &[AlternativeSpec {
+    function: FunctionSpec {
+        name: "forward_dynamics_by_articulated_bodies",
+        doc: "Forward dynamics `qdd = M(q)^-1 (tau - V(q, qd) - G(q) - friction(qd))` by the \
+              articulated-body algorithm (not emitted: `forward_dynamics` is)",
+        trait_: Trait::Dynamics,
+        inputs: &[Position, Velocity, Torque],
+        traced: Function::ForwardDynamicsByArticulatedBodies,
+        shape: Shape::Vector(Dim::Joints),
+    },
+    description: "forward dynamics by the articulated-body algorithm",
+    emitted_instead: "forward_dynamics",
+}];

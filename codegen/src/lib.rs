@@ -51,7 +51,6 @@ pub use robodyn_core::loader::urdf::UrdfOptions;
 use robodyn_core::loader::RobotFormat;
 use robodyn_core::{LoadError, Robot};
 use stats::OpCounts;
-use std::fmt::Write as _;
 use std::path::Path;
 use trace::{trace_function, Traced};
 
@@ -169,16 +168,8 @@ impl GeneratedRobot {
         );
         for trait_ in self.traits() {
             let runtime = &self.runtime_path;
-            let (generics, scalar) = match trait_.scalar() {
-                Some(s) => (format!("<{s}: {runtime}::Real>"), format!(", {s}")),
-                None => (String::new(), String::new()),
-            };
-            let _ = writeln!(
-                code,
-                "#[allow(clippy::all, clippy::pedantic, unused_parens)]\nimpl{generics} {runtime}::{}<{}{scalar}> for {type_name} {{",
-                trait_.name(),
-                self.dof
-            );
+            let trait_path = format!("{runtime}::{}", trait_.name());
+            code.push_str(&impl_header(trait_, &trait_path, self.dof, runtime, type_name));
             for f in self.functions.iter().filter(|f| f.trait_ == trait_) {
                 code.push_str(&f.code);
             }
@@ -212,6 +203,26 @@ impl GeneratedRobot {
             source = self.source,
         ))
     }
+}
+
+/// `impl<S: RUNTIME::Real> TRAIT_PATH<N, S> for TYPE_NAME {` (without the
+/// number type for a trait of `f64` alone, as `trait_` has it), lints of
+/// generated code allowed, up to the opening brace and its newline.
+fn impl_header(
+    trait_: Trait,
+    trait_path: &str,
+    dof: usize,
+    runtime: &str,
+    type_name: &str,
+) -> String {
+    let (generics, scalar) = match trait_.scalar() {
+        Some(s) => (format!("<{s}: {runtime}::Real>"), format!(", {s}")),
+        None => (String::new(), String::new()),
+    };
+    format!(
+        "#[allow(clippy::all, clippy::pedantic, unused_parens)]\n\
+         impl{generics} {trait_path}<{dof}{scalar}> for {type_name} {{\n"
+    )
 }
 
 /// What every generated function's text needs besides its own row.
@@ -370,40 +381,85 @@ fn read_input(input: expr::Input, n: usize, body: &EmittedBody, runtime: &str) -
     )
 }
 
-/// Another algorithm for one of the generated functions, traced and
-/// counted as if emitted, so that the choice of the emitted one can be
-/// checked on any robot (`robodyn generate --stats` lists them).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// Another algorithm for one of the generated functions, traced, counted
+/// and written as if emitted, so that the choice of the emitted one can be
+/// checked on any robot (`robodyn generate --stats` lists the counts) and
+/// timed (`benches/articulated_body/` compiles the code through
+/// [`alternatives_impl`]). One per row of [`functions::ALTERNATIVES`].
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Alternative {
-    /// what it is called in the listing (a key)
+    /// what it is called in the listing (a key), and the method's name
     pub name: &'static str,
     /// what it is, in words
     pub description: &'static str,
     /// the generated function it computes too
     pub emitted_instead: &'static str,
-    /// its operations, as emitted code would have them
+    /// its operations, as in `code`
     pub counts: OpCounts,
+    /// the whole `fn` item, doc comment included, as
+    /// [`GeneratedFunction::code`] would have it: generic over
+    /// `S: robodyn::Real` like the methods of `robodyn::Dynamics<N, S>`,
+    /// naming the runtime crate `::robodyn`
+    pub code: String,
 }
 
-/// The algorithms not emitted: forward dynamics by the articulated-body
+/// The algorithms not emitted, for `robot` whose file is `source` (named
+/// in the doc comments): forward dynamics by the articulated-body
 /// algorithm, against the mass matrix and `L D L^T` solve that
 /// `forward_dynamics` emits.
-pub fn alternatives(robot: &Robot) -> Vec<Alternative> {
+pub fn alternatives(robot: &Robot, source: &str) -> Vec<Alternative> {
     let chain = BodyChain::from_robot(robot);
-    let traced = trace_function(&chain, trace::Function::ForwardDynamicsByArticulatedBodies);
-    let body = emit_body(
-        &traced.graph,
-        &traced.outputs,
-        Outputs::Inline,
-        DEFAULT_RUNTIME_PATH,
-        Number::F64,
-    );
-    vec![Alternative {
-        name: "forward_dynamics_by_articulated_bodies",
-        description: "forward dynamics by the articulated-body algorithm",
-        emitted_instead: "forward_dynamics",
-        counts: body.counts,
-    }]
+    let context = Context {
+        robot: &robot.name,
+        source,
+        dof: chain.bodies.len(),
+        runtime: DEFAULT_RUNTIME_PATH,
+    };
+    functions::ALTERNATIVES
+        .iter()
+        .map(|alternative| {
+            let spec = &alternative.function;
+            let f = emit_function(spec, &trace_function(&chain, spec.traced), &context);
+            Alternative {
+                name: spec.name,
+                description: alternative.description,
+                emitted_instead: alternative.emitted_instead,
+                counts: f.counts,
+                code: f.code,
+            }
+        })
+        .collect()
+}
+
+/// The [`alternatives`] of `robot` (file `source`) as methods of a trait
+/// that the caller defines, for a benchmark or a test that runs them
+/// beside the emitted code: `impl<S: ::robodyn::Real> TRAIT_PATH<N, S> for
+/// TYPE_NAME { ... }`, unformatted, with the `fn` item of every
+/// alternative. The trait takes the joint count and the number type as
+/// `robodyn::Dynamics<N, S>` does and has one method per alternative,
+/// named as it is, with the signature of the emitted function it stands
+/// for:
+///
+/// ```text
+/// pub trait ArticulatedBodies<const N: usize, S: robodyn::Real = f64> {
+///     fn forward_dynamics_by_articulated_bodies(
+///         &self,
+///         q: &SVector<S, N>,
+///         qd: &SVector<S, N>,
+///         tau: &SVector<S, N>,
+///     ) -> SVector<S, N>;
+/// }
+/// ```
+pub fn alternatives_impl(robot: &Robot, source: &str, trait_path: &str, type_name: &str) -> String {
+    let alternatives = alternatives(robot, source);
+    let dof = BodyChain::from_robot(robot).bodies.len();
+    // Every alternative is written like a method of `Dynamics` (tested).
+    let mut code = impl_header(Trait::Dynamics, trait_path, dof, DEFAULT_RUNTIME_PATH, type_name);
+    for alternative in &alternatives {
+        code.push_str(&alternative.code);
+    }
+    code.push_str("}\n");
+    code
 }
 
 /// `puma560` -> `Puma560`, `seed_arm` -> `SeedArm`.
@@ -488,6 +544,17 @@ mod tests {
     use super::*;
     use crate::expr::{trace, Input, Sym};
     use crate::functions::Dim;
+
+    /// `alternatives_impl` writes one `impl` for a trait like `Dynamics`.
+    #[test]
+    fn alternatives_are_written_like_dynamics() {
+        assert!(functions::ALTERNATIVES.iter().all(|a| a.function.trait_ == Trait::Dynamics));
+        let names: Vec<&str> = FUNCTIONS.iter().map(|f| f.name).collect();
+        for a in functions::ALTERNATIVES {
+            assert!(names.contains(&a.emitted_instead), "{}", a.emitted_instead);
+            assert!(!names.contains(&a.function.name), "{}", a.function.name);
+        }
+    }
 
     /// A general matrix (as a Jacobian will be): row-major trace, the
     /// column-major `matrix` literal of its transpose's rows.

@@ -115,3 +115,43 @@ fn generated_code_names_the_given_runtime_path() {
     assert!(file.contains("implements [`my_robodyn::Dynamics`]"));
     assert!(!file.contains("::robodyn"));
 }
+
+/// The algorithms traced for comparison are written like the emitted
+/// functions: their counts are what their code has, and
+/// `alternatives_impl` is one `impl` of the caller's trait that parses.
+#[test]
+fn alternatives_are_written_as_counted() {
+    for (file, robot) in robots() {
+        let alternatives = robodyn_codegen::alternatives(&robot, &file);
+        assert_eq!(alternatives.len(), robodyn_codegen::functions::ALTERNATIVES.len(), "{file}");
+        for a in &alternatives {
+            let c = a.counts;
+            assert_eq!(
+                (c.add, c.mul, c.div, c.trig),
+                written_operations(&a.code),
+                "{file}: {}",
+                a.name
+            );
+            assert!(a.code.contains(&format!("fn {}(&self, q: ", a.name)), "{file}: {}", a.name);
+        }
+    }
+    let robot =
+        Robot::from_yaml_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/puma560.yaml"))
+            .expect("puma560 loads");
+    let code = robodyn_codegen::alternatives_impl(
+        &robot,
+        "puma560.yaml",
+        "crate::Alternatives",
+        "Puma560",
+    );
+    assert!(
+        code.contains("impl<S: ::robodyn::Real> crate::Alternatives<6, S> for Puma560 {"),
+        "{code}"
+    );
+    assert!(code.contains(
+        "fn forward_dynamics_by_articulated_bodies(&self, q: &::robodyn::__private::SVector<S, 6>, \
+         qd: &::robodyn::__private::SVector<S, 6>, tau: &::robodyn::__private::SVector<S, 6>) \
+         -> ::robodyn::__private::SVector<S, 6> {"
+    ));
+    syn::parse_file(&code).expect("the code parses");
+}

@@ -217,7 +217,7 @@ pub fn generate(
     let robot = load_robot(robot_path, options)?;
     let generated = robodyn_codegen::GeneratedRobot::new(&robot, &written);
     let text = if stats {
-        let alternatives = robodyn_codegen::alternatives(&robot);
+        let alternatives = robodyn_codegen::alternatives(&robot, &written);
         if json {
             let mut map = serde_json::Map::new();
             let entry = |c: OpCounts| {
