@@ -25,8 +25,17 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant, SystemTime};
 
 /// The benchmarked functions, in table order.
-const FUNCTIONS: [&str; 6] =
-    ["inverse_dynamics", "mass_matrix", "coriolis", "gravity", "tool_pose", "tool_jacobian"];
+const FUNCTIONS: [&str; 9] = [
+    "inverse_dynamics",
+    "mass_matrix",
+    "coriolis",
+    "gravity",
+    "forward_dynamics",
+    "mass_matrix_inverse",
+    "inverse_dynamics_derivatives",
+    "tool_pose",
+    "tool_jacobian",
+];
 
 /// One robot's benchmarks: each function, generated then generic, under
 /// criterion; then, when `paired` is given, their paired ratio (see
@@ -72,6 +81,17 @@ fn bench_robot<const N: usize, G: Dynamics<N> + ToolKinematics<N>>(
     function!("mass_matrix", generic, |d, s| d.mass_matrix(black_box(&s.q)));
     function!("coriolis", generic, |d, s| d.coriolis(black_box(&s.q), black_box(&s.qd)));
     function!("gravity", generic, |d, s| d.gravity(black_box(&s.q)));
+    function!("forward_dynamics", generic, |d, s| d.forward_dynamics(
+        black_box(&s.q),
+        black_box(&s.qd),
+        black_box(&s.tau)
+    ));
+    function!("mass_matrix_inverse", generic, |d, s| d.mass_matrix_inverse(black_box(&s.q)));
+    function!("inverse_dynamics_derivatives", generic, |d, s| d.inverse_dynamics_derivatives(
+        black_box(&s.q),
+        black_box(&s.qd),
+        black_box(&s.qdd)
+    ));
     function!("tool_pose", kinematics, |k, s| k.tool_pose(black_box(&s.q)));
     function!("tool_jacobian", kinematics, |k, s| k.tool_jacobian(black_box(&s.q)));
     group.finish();
@@ -319,16 +339,21 @@ fn summary(since: SystemTime, paired: &Paired) {
             let generic = median_ns(&dir, &format!("{name}/{function}/generic"), since);
             let (Some(generated), Some(generic)) = (generated, generic) else { continue };
             if !header {
-                table.push_str(
-                    "robot       function            generated ns   generic ns   generic/generated   \
-                     paired\n",
-                );
+                table.push_str(&format!(
+                    "{:<11} {:<28} {:>12} {:>12} {:>19} {:>8}\n",
+                    "robot",
+                    "function",
+                    "generated ns",
+                    "generic ns",
+                    "generic/generated",
+                    "paired"
+                ));
                 header = true;
             }
             let paired = paired.get(name, function);
             let paired_text = paired.map(|r| format!("{r:.2}x")).unwrap_or_else(|| "-".into());
             table.push_str(&format!(
-                "{name:<11} {function:<19} {generated:>12.1} {generic:>12.1} {:>18.2}x {paired_text:>8}\n",
+                "{name:<11} {function:<28} {generated:>12.1} {generic:>12.1} {:>18.2}x {paired_text:>8}\n",
                 generic / generated
             ));
             functions.insert(
@@ -346,7 +371,7 @@ fn summary(since: SystemTime, paired: &Paired) {
     }
     for id in ["robodyn_sin_cos", "libm_sincos", "std_sin_cos", "robodyn_sin_cos_n6"] {
         if let Some(ns) = median_ns(&dir, &format!("trig/{id}"), since) {
-            table.push_str(&format!("trig        {id:<19} {ns:>12.2} ns per call\n"));
+            table.push_str(&format!("trig        {id:<28} {ns:>12.2} ns per call\n"));
             robots.entry("trig").or_insert_with(|| serde_json::json!({}))[id] = ns.into();
         }
     }

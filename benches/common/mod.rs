@@ -22,18 +22,27 @@ pub struct State<const N: usize> {
     pub q: SVector<f64, N>,
     pub qd: SVector<f64, N>,
     pub qdd: SVector<f64, N>,
+    /// joint torques for `forward_dynamics`
+    pub tau: SVector<f64, N>,
 }
 
-/// `POOL` random states: `q` in [-pi, pi], `qd` in [-3, 3], `qdd` in [-10, 10].
+/// `POOL` random states: `q` in [-pi, pi], `qd` in [-3, 3], `qdd` in [-10, 10]
+/// and `tau` in [-10, 10]. The torques are drawn after all the rest, so `q`,
+/// `qd` and `qdd` stay the sequence they were before `tau` was added.
 pub fn states<const N: usize>(seed: u64) -> Vec<State<N>> {
     let mut rng = Rng::new(seed);
-    (0..POOL)
+    let mut states: Vec<State<N>> = (0..POOL)
         .map(|_| State {
             q: rng.vector(std::f64::consts::PI),
             qd: rng.vector(3.0),
             qdd: rng.vector(10.0),
+            tau: SVector::zeros(),
         })
-        .collect()
+        .collect();
+    for state in &mut states {
+        state.tau = rng.vector(10.0);
+    }
+    states
 }
 
 /// The robot file `robots/NAME.yaml` in the generic solver.
