@@ -117,6 +117,54 @@ macro_rules! robot_benches {
 
             #[library_benchmark]
             #[bench::calls(setup())]
+            fn forward_dynamics_generated(input: &'static Input<$n>) {
+                for s in &input.states {
+                    black_box($type.forward_dynamics(black_box(&s.q), black_box(&s.qd), black_box(&s.tau)));
+                }
+            }
+
+            #[library_benchmark]
+            #[bench::calls(setup())]
+            fn forward_dynamics_generic(input: &'static Input<$n>) {
+                for s in &input.states {
+                    black_box(input.generic.forward_dynamics(black_box(&s.q), black_box(&s.qd), black_box(&s.tau)));
+                }
+            }
+
+            #[library_benchmark]
+            #[bench::calls(setup())]
+            fn mass_matrix_inverse_generated(input: &'static Input<$n>) {
+                for s in &input.states {
+                    black_box($type.mass_matrix_inverse(black_box(&s.q)));
+                }
+            }
+
+            #[library_benchmark]
+            #[bench::calls(setup())]
+            fn mass_matrix_inverse_generic(input: &'static Input<$n>) {
+                for s in &input.states {
+                    black_box(input.generic.mass_matrix_inverse(black_box(&s.q)));
+                }
+            }
+
+            #[library_benchmark]
+            #[bench::calls(setup())]
+            fn inverse_dynamics_derivatives_generated(input: &'static Input<$n>) {
+                for s in &input.states {
+                    black_box($type.inverse_dynamics_derivatives(black_box(&s.q), black_box(&s.qd), black_box(&s.qdd)));
+                }
+            }
+
+            #[library_benchmark]
+            #[bench::calls(setup())]
+            fn inverse_dynamics_derivatives_generic(input: &'static Input<$n>) {
+                for s in &input.states {
+                    black_box(input.generic.inverse_dynamics_derivatives(black_box(&s.q), black_box(&s.qd), black_box(&s.qdd)));
+                }
+            }
+
+            #[library_benchmark]
+            #[bench::calls(setup())]
             fn tool_pose_generated(input: &'static Input<$n>) {
                 for s in &input.states {
                     black_box($type.tool_pose(black_box(&s.q)));
@@ -154,6 +202,9 @@ macro_rules! robot_benches {
                     mass_matrix_generated, mass_matrix_generic,
                     coriolis_generated, coriolis_generic,
                     gravity_generated, gravity_generic,
+                    forward_dynamics_generated, forward_dynamics_generic,
+                    mass_matrix_inverse_generated, mass_matrix_inverse_generic,
+                    inverse_dynamics_derivatives_generated, inverse_dynamics_derivatives_generic,
                     tool_pose_generated, tool_pose_generic,
                     tool_jacobian_generated, tool_jacobian_generic
             );

@@ -13,14 +13,14 @@ awk -v calls="$calls" '
   /^  Instructions:/ { split($2, v, "|"); count[robot, name] = v[1] / calls; seen[robot] = 1
                        if (!(robot in order)) { order[robot] = ++robots; names[robots] = robot } }
   END {
-    printf "%-10s %-17s %12s %12s %9s\n", "robot", "function", "generated", "generic", "ratio"
-    functions = split("inverse_dynamics mass_matrix coriolis gravity tool_pose tool_jacobian", fs, " ")
+    printf "%-10s %-28s %12s %12s %9s\n", "robot", "function", "generated", "generic", "ratio"
+    functions = split("inverse_dynamics mass_matrix coriolis gravity forward_dynamics mass_matrix_inverse inverse_dynamics_derivatives tool_pose tool_jacobian", fs, " ")
     for (r = 1; r <= robots; r++) {
       robot = names[r]
       if (robot == "trig") continue
       for (f = 1; f <= functions; f++) {
         g = count[robot, fs[f] "_generated"]; n = count[robot, fs[f] "_generic"]
-        if (g > 0) printf "%-10s %-17s %12.0f %12.0f %8.2fx\n", robot, fs[f], g, n, n / g
+        if (g > 0) printf "%-10s %-28s %12.0f %12.0f %8.2fx\n", robot, fs[f], g, n, n / g
       }
     }
   }' "$log"

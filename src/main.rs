@@ -33,7 +33,8 @@ enum Command {
     Eval {
         /// the robot file
         robot: PathBuf,
-        /// `{"states": [{"q": [...], "qd": [...], "qdd": [...]}, ...]}`
+        /// `{"states": [{"q": [...], "qd": [...], "qdd": [...]}, ...]}`, each state
+        /// optionally with `"applied_tau": [...]` (then its forward dynamics)
         #[arg(long)]
         states: PathBuf,
     },

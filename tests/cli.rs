@@ -83,6 +83,72 @@ fn eval_agrees_with_the_reference_data() {
 }
 
 #[test]
+fn eval_prints_forward_dynamics_the_inverse_mass_matrix_and_derivatives() {
+    // Pinocchio's forward dynamics, M^-1 and derivatives at the reference
+    // states, each state's torques given as `applied_tau`.
+    let read = |file: &str| -> serde_json::Value {
+        let path = format!("{}/tests/data/reference/{file}", env!("CARGO_MANIFEST_DIR"));
+        serde_json::from_str(&std::fs::read_to_string(&path).expect(&path)).expect("json")
+    };
+    for robot in ["puma560", "panda_mdh"] {
+        let reference = read(&format!("{robot}.forward_and_derivatives.json"));
+        let reference = reference["states"].as_array().expect("states");
+        let states: Vec<serde_json::Value> = reference
+            .iter()
+            .map(|s| {
+                serde_json::json!({"q": s["q"], "qd": s["qd"], "qdd": s["qdd"], "applied_tau": s["tau"]})
+            })
+            .collect();
+        let path = temp_file(
+            &format!("{robot}.applied.json"),
+            &serde_json::json!({ "states": states }).to_string(),
+        );
+        let file = format!("robots/{robot}.yaml");
+        let (code, out, err) = robodyn(&["eval", &file, "--states", path.to_str().expect("utf-8")]);
+        assert_eq!(code, 0, "{err}");
+        let result: serde_json::Value = serde_json::from_str(&out).expect("eval prints JSON");
+        let results = result["states"].as_array().expect("states");
+        assert_eq!(results.len(), reference.len());
+        let numbers = |value: &serde_json::Value| -> Vec<f64> {
+            let rows = value.as_array().expect("an array");
+            rows.iter()
+                .flat_map(|row| match row.as_array() {
+                    Some(entries) => entries.iter().map(|x| x.as_f64().expect("number")).collect(),
+                    None => vec![row.as_f64().expect("number")],
+                })
+                .collect()
+        };
+        for (index, (got, want)) in results.iter().zip(reference).enumerate() {
+            assert_eq!(got["applied_tau"], want["tau"], "{robot} state {index}");
+            for (key, reference_key) in [
+                ("forward_dynamics", "qdd_fd"),
+                ("M_inverse", "Minv"),
+                ("dtau_dq", "dtau_dq"),
+                ("dtau_dqd", "dtau_dqd"),
+            ] {
+                let (g, w) = (numbers(&got[key]), numbers(&want[reference_key]));
+                assert_eq!(g.len(), w.len(), "{robot} state {index} {key}");
+                let scale = w.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+                for (a, b) in g.iter().zip(&w) {
+                    assert!(
+                        (a - b).abs() <= 1e-9 * scale,
+                        "{robot} state {index} {key}: {a} vs {b}"
+                    );
+                }
+            }
+        }
+    }
+    // Without `applied_tau`, no forward dynamics (there are no torques).
+    let (code, out, err) =
+        robodyn(&["eval", "robots/puma560.yaml", "--states", "tests/data/reference/puma560.json"]);
+    assert_eq!(code, 0, "{err}");
+    let result: serde_json::Value = serde_json::from_str(&out).expect("eval prints JSON");
+    let first = &result["states"][0];
+    assert!(first.get("forward_dynamics").is_none(), "{first}");
+    assert_eq!(first["M_inverse"].as_array().map(Vec::len), Some(6));
+}
+
+#[test]
 fn eval_names_the_state_of_the_wrong_length() {
     let path = temp_file(
         "states.json",
@@ -94,6 +160,15 @@ fn eval_names_the_state_of_the_wrong_length() {
     assert_eq!(code, 1);
     assert!(out.is_empty());
     assert!(err.contains("states[1].q has 3 entries, the robot has 6 joints"), "{err}");
+    let path = temp_file(
+        "applied.json",
+        r#"{"states": [{"q": [0,0,0,0,0,0], "qd": [0,0,0,0,0,0], "qdd": [0,0,0,0,0,0],
+                        "applied_tau": [0,0]}]}"#,
+    );
+    let (code, _, err) =
+        robodyn(&["eval", "robots/seed_arm.yaml", "--states", path.to_str().expect("utf-8")]);
+    assert_eq!(code, 1);
+    assert!(err.contains("states[0].applied_tau has 2 entries, the robot has 6 joints"), "{err}");
     let bad = temp_file("broken.json", "{\"states\": [}");
     let (code, _, err) =
         robodyn(&["eval", "robots/seed_arm.yaml", "--states", bad.to_str().expect("utf-8")]);

@@ -26,13 +26,16 @@ Each joint i becomes one Pinocchio joint about (or along) its own z axis:
 
 and the payload sits at L(n) * tool after the last joint, where bench.cpp
 also puts a frame for the tool pose and Jacobian. Motor inertia
-(gear_ratio^2 * inertia) is Pinocchio's armature. Friction is not modelled
-(Pinocchio has none): bench.cpp compares the rigid-body terms.
+(gear_ratio^2 * inertia) is Pinocchio's armature. Friction (link side,
+viscous * qd + coulomb * sign(qd)) is not in Pinocchio's algorithms:
+bench.cpp carries it beside the model and adds it where robodyn's functions
+include it (forward dynamics, the derivatives) before comparing.
 
 Output, whitespace-separated: n; gravity (3); then per joint: kind (0
 revolute, 1 prismatic), offset, joint placement and link placement (each a
 rotation row-major, 9, and a translation, 3), mass, com (3), inertia about
-the com in link axes (xx yy zz xy xz yz), armature; then the payload:
+the com in link axes (xx yy zz xy xz yz), armature, viscous and coulomb
+friction; then the payload:
 placement relative to the last joint, mass, com, inertia.
 """
 
@@ -158,6 +161,7 @@ def chain(path):
             after = x_step if prismatic else transform(None, (0, 0, d)) @ x_step
         motor = joint.get("motor") or {}
         armature = number(motor.get("gear_ratio", 0)) ** 2 * number(motor.get("inertia", 0)) if motor else 0.0
+        friction = joint.get("friction") or {}
         joints.append(
             {
                 "prismatic": prismatic,
@@ -166,6 +170,7 @@ def chain(path):
                 "link": after,
                 "inertia": inertia(joint.get("link")),
                 "armature": armature,
+                "friction": (number(friction.get("viscous", 0)), number(friction.get("coulomb", 0))),
             }
         )
         previous = after
@@ -185,6 +190,7 @@ def model(path):
         out.append(
             f"{1 if joint['prismatic'] else 0} {joint['offset']!r} {emit(joint['placement'])} {emit(joint['link'])}"
             f" {m!r} " + " ".join(repr(v) for v in com + entries) + f" {joint['armature']!r}"
+            f" {joint['friction'][0]!r} {joint['friction'][1]!r}"
         )
     m, com, entries = robot["payload"]
     out.append(f"{emit(robot['tool'])} {m!r} " + " ".join(repr(v) for v in com + entries))
@@ -192,45 +198,63 @@ def model(path):
 
 
 def states(path):
-    """A few states for `robodyn eval`: zero, and random ones of every size."""
+    """A few states for `robodyn eval`: zero, and random ones of every size,
+    each with torques for the forward dynamics."""
     with open(path) as f:
         n = len(yaml.safe_load(f)["joints"])
     rng = random.Random(20240607)
-    out = [{"q": [0.0] * n, "qd": [0.0] * n, "qdd": [0.0] * n}]
+    out = [{"q": [0.0] * n, "qd": [0.0] * n, "qdd": [0.0] * n, "applied_tau": [0.0] * n}]
     for _ in range(7):
         out.append(
             {
                 "q": [rng.uniform(-math.pi, math.pi) for _ in range(n)],
                 "qd": [rng.uniform(-3, 3) for _ in range(n)],
                 "qdd": [rng.uniform(-10, 10) for _ in range(n)],
+                "applied_tau": [rng.uniform(-10, 10) for _ in range(n)],
             }
         )
     print(json.dumps({"states": out}))
 
 
 def check(states_path, eval_path):
-    """Per state: q, qd, qdd, then robodyn's M (row-major), V and G, the tool
-    pose (rotation row-major, translation), the tool Jacobian (row-major) and
-    Jd qd."""
+    """Per state: q, qd, qdd, tau, then robodyn's M (row-major), V and G, the
+    tool pose (rotation row-major, translation), the tool Jacobian
+    (row-major), Jd qd, the forward dynamics of tau, M^-1 (row-major), and
+    d tau / d q and d tau / d qd (row-major)."""
     with open(states_path) as f:
         given = json.load(f)["states"]
     with open(eval_path) as f:
         results = json.load(f)["states"]
     lines = [str(len(given))]
     for s, r in zip(given, results, strict=True):
-        values = s["q"] + s["qd"] + s["qdd"] + [x for row in r["M"] for x in row] + r["V"] + r["G"]
-        values += [x for row in r["tool_pose"]["rotation"] for x in row] + r["tool_pose"]["translation"]
-        values += [x for row in r["tool_jacobian"] for x in row] + r["tool_bias_acceleration"]
+        flat = lambda matrix: [x for row in matrix for x in row]  # noqa: E731
+        values = s["q"] + s["qd"] + s["qdd"] + s["applied_tau"] + flat(r["M"]) + r["V"] + r["G"]
+        values += flat(r["tool_pose"]["rotation"]) + r["tool_pose"]["translation"]
+        values += flat(r["tool_jacobian"]) + r["tool_bias_acceleration"]
+        values += r["forward_dynamics"] + flat(r["M_inverse"]) + flat(r["dtau_dq"]) + flat(r["dtau_dqd"])
         lines.append(" ".join(repr(float(v)) for v in values))
     print("\n".join(lines))
 
 
 # robodyn's function, Pinocchio's, and what differs between the two.
+# cg_*: Pinocchio's generated code (codegen.cpp) through its evalFunction;
+# cg_*_raw: the compiled function alone, on inputs packed beforehand.
 PAIRS = [
     ("inverse_dynamics", "rnea", "ours adds friction"),
+    ("inverse_dynamics", "cg_rnea", "generated, evalFunction"),
+    ("inverse_dynamics", "cg_rnea_raw", "generated, the compiled function alone"),
     ("mass_matrix", "crba", "Pinocchio fills the upper triangle only"),
     ("coriolis", "nonLinearEffects", "Pinocchio's is V + G"),
     ("gravity", "computeGeneralizedGravity", ""),
+    ("forward_dynamics", "aba", "ours subtracts friction; Pinocchio's default (LOCAL) convention"),
+    ("forward_dynamics", "cg_aba", "generated (WORLD convention), evalFunction"),
+    ("forward_dynamics", "cg_aba_raw", "generated, the compiled function alone"),
+    ("mass_matrix_inverse", "computeMinverse", "Pinocchio fills the upper triangle only"),
+    ("mass_matrix_inverse", "cg_Minv", "generated (upper triangle), evalFunction"),
+    ("mass_matrix_inverse", "cg_Minv_raw", "generated, the compiled function alone"),
+    ("inverse_dynamics_derivatives", "computeRNEADerivatives", "Pinocchio's also gives M (dtau/dqdd)"),
+    ("inverse_dynamics_derivatives", "cg_computeRNEADerivatives", "generated (also M), evalFunction"),
+    ("inverse_dynamics_derivatives", "cg_computeRNEADerivatives_raw", "generated, the compiled function alone"),
     ("tool_pose", "forwardKinematics+updateFramePlacement", ""),
     ("tool_jacobian", "computeFrameJacobian", "LOCAL_WORLD_ALIGNED"),
     ("tool_jacobian", "forwardKinematics+computeJointJacobians+getFrameJacobian", "the same, the usual three calls"),
@@ -248,8 +272,9 @@ def table(summary_path, pinocchio_path):
             if robot not in order:
                 order.append(robot)
     width = max(len(pin_function) for _, pin_function, _ in PAIRS)
+    ours_width = max(len(function) for function, _, _ in PAIRS)
     print(
-        f"{'robot':<10} {'robodyn':<17} {'generated':>10} {'generic':>9} {'Pinocchio':<{width}} {'ns':>7}"
+        f"{'robot':<10} {'robodyn':<{ours_width}} {'generated':>10} {'generic':>9} {'Pinocchio':<{width}} {'ns':>7}"
         f" {'pin/gen':>8} {'pin/generic':>11}  note"
     )
     for robot in order:
@@ -262,7 +287,7 @@ def table(summary_path, pinocchio_path):
             generic = ours[robot][function]["generic_ns"]
             p = pin[robot, pin_function]
             print(
-                f"{robot:<10} {function:<17} {generated:>10.1f} {generic:>9.1f} {pin_function:<{width}} {p:>7.1f}"
+                f"{robot:<10} {function:<{ours_width}} {generated:>10.1f} {generic:>9.1f} {pin_function:<{width}} {p:>7.1f}"
                 f" {p / generated:>7.2f}x {p / generic:>10.2f}x  {note}"
             )
 

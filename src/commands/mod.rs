@@ -2,7 +2,7 @@
 
 use robodyn::kinematics::{Kinematics, ToolKinematics};
 use robodyn::nalgebra::{SMatrix, SVector};
-use robodyn::{DynamicNewtonEuler, JointType, Robot};
+use robodyn::{DynamicNewtonEuler, Dynamics, JointType, NewtonEuler, Robot};
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -83,13 +83,17 @@ pub fn eval(robot_path: &Path, states_path: &Path) -> Result<String, String> {
         .ok_or_else(|| format!("{}: expected {{\"states\": [...]}}", states_path.display()))?;
     let solver = DynamicNewtonEuler::new(&robot);
     let dof = solver.dof();
-    let tool = tool_kinematics(&robot)?;
+    let fixed_size = fixed_size_fields(&robot)?;
     let mut results = Vec::with_capacity(states.len());
     let mismatch = |e: robodyn::DofMismatch| e.to_string();
     for (index, state) in states.iter().enumerate() {
         let q = read_vector(state, "q", index, dof)?;
         let qd = read_vector(state, "qd", index, dof)?;
         let qdd = read_vector(state, "qdd", index, dof)?;
+        let applied_tau = match state.get("applied_tau") {
+            Some(_) => Some(read_vector(state, "applied_tau", index, dof)?),
+            None => None,
+        };
         let mass = solver.mass_matrix(&q).map_err(mismatch)?;
         let rows: Vec<&[f64]> = mass.chunks(dof).collect();
         let mut result = json!({
@@ -101,8 +105,16 @@ pub fn eval(robot_path: &Path, states_path: &Path) -> Result<String, String> {
             "V": solver.coriolis(&q, &qd).map_err(mismatch)?,
             "G": solver.gravity(&q).map_err(mismatch)?,
         });
-        if let (Some(tool), Value::Object(fields)) = (&tool, &mut result) {
-            fields.extend(tool(&q, &qd));
+        if let (Some(applied_tau), Value::Object(fields)) = (&applied_tau, &mut result) {
+            fields.insert("applied_tau".into(), json!(applied_tau));
+        }
+        if let (Some(fixed_size), Value::Object(fields)) = (&fixed_size, &mut result) {
+            fields.extend(fixed_size(&Joints {
+                q: &q,
+                qd: &qd,
+                qdd: &qdd,
+                applied_tau: applied_tau.as_deref(),
+            }));
         }
         results.push(result);
     }
@@ -110,19 +122,35 @@ pub fn eval(robot_path: &Path, states_path: &Path) -> Result<String, String> {
     serde_json::to_string_pretty(&output).map(|s| s + "\n").map_err(|e| e.to_string())
 }
 
-/// The tool fields of one `eval` state, from the generic kinematics.
-type ToolFields = Box<dyn Fn(&[f64], &[f64]) -> Map<String, Value>>;
+/// One `eval` state's joint values, each of the robot's joint count
+/// (checked when read).
+struct Joints<'a> {
+    q: &'a [f64],
+    qd: &'a [f64],
+    qdd: &'a [f64],
+    applied_tau: Option<&'a [f64]>,
+}
 
-/// The generic kinematics of `robot` (`Kinematics::<N>`, its joint count
-/// dispatched to the const generic here, 1 to 12 as for `analyze`), as the
-/// fields `eval` adds per state; `None` for a robot of more joints.
-fn tool_kinematics(robot: &Robot) -> Result<Option<ToolFields>, String> {
+/// The fields of one `eval` state computed with a joint count fixed at
+/// compile time.
+type FixedSizeFields = Box<dyn Fn(&Joints<'_>) -> Map<String, Value>>;
+
+/// The generic kinematics and solver of `robot` (`Kinematics::<N>`,
+/// `NewtonEuler::<N>`, its joint count dispatched to the const generic here,
+/// 1 to 12 as for `analyze`), as the fields `eval` adds per state; `None`
+/// for a robot of more joints.
+fn fixed_size_fields(robot: &Robot) -> Result<Option<FixedSizeFields>, String> {
     macro_rules! by_dof {
         ($($n:literal)*) => {
             match robot.dof() {
                 $($n => {
                     let kinematics = Kinematics::<$n>::from_robot(robot).map_err(|e| e.to_string())?;
-                    Ok(Some(Box::new(move |q, qd| tool_fields(&kinematics, q, qd))))
+                    let solver = NewtonEuler::<$n>::new(robot).map_err(|e| e.to_string())?;
+                    Ok(Some(Box::new(move |joints| {
+                        let mut fields = tool_fields(&kinematics, joints.q, joints.qd);
+                        fields.extend(dynamics_fields(&solver, joints));
+                        fields
+                    })))
                 })*
                 _ => Ok(None),
             }
@@ -155,6 +183,27 @@ fn tool_fields<const N: usize>(
         "tool_bias_acceleration".into(),
         json!(kinematics.tool_bias_acceleration(&q, &qd).as_slice()),
     );
+    fields
+}
+
+/// `M_inverse` (rows), `dtau_dq` and `dtau_dqd` (rows, `[i][j]` = d tau_i /
+/// d q_j) and, when the state gives `applied_tau`, `forward_dynamics` (the
+/// `qdd` those torques produce) at one state of `N` joints.
+fn dynamics_fields<const N: usize>(
+    solver: &impl Dynamics<N>,
+    joints: &Joints<'_>,
+) -> Map<String, Value> {
+    let vector = |values: &[f64]| SVector::<f64, N>::from_iterator(values.iter().copied());
+    let (q, qd, qdd) = (vector(joints.q), vector(joints.qd), vector(joints.qdd));
+    let mut fields = Map::new();
+    if let Some(applied_tau) = joints.applied_tau {
+        let forward = solver.forward_dynamics(&q, &qd, &vector(applied_tau));
+        fields.insert("forward_dynamics".into(), json!(forward.as_slice()));
+    }
+    fields.insert("M_inverse".into(), json!(rows(&solver.mass_matrix_inverse(&q))));
+    let (dtau_dq, dtau_dqd) = solver.inverse_dynamics_derivatives(&q, &qd, &qdd);
+    fields.insert("dtau_dq".into(), json!(rows(&dtau_dq)));
+    fields.insert("dtau_dqd".into(), json!(rows(&dtau_dqd)));
     fields
 }
 
