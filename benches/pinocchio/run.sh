@@ -9,6 +9,11 @@
 #   bash benches/pinocchio/run.sh kinematics-reference [ROBOT ...]
 #       only step 1, then kinematics_reference.py (default: every robot of
 #       robots/): writes tests/data/reference/kinematics/ROBOT.json
+#   bash benches/pinocchio/run.sh urdf-reference [ARGS ...]
+#       only step 1, then urdf_reference.py: fetches the example-robot-data
+#       wheel (pip download), copies its arms' URDFs into tests/data/urdf/ and
+#       writes Pinocchio's references beside them, and the round trips of
+#       robots/*.yaml through `robodyn convert --to urdf`
 #
 # 1. a virtual environment with `pin` (Pinocchio 4.1.0), `cmeel-eigen` and
 #    PyYAML (in $PIN_VENV, default target/pinocchio-venv; reused when there),
@@ -43,12 +48,12 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 root=$(pwd)
 command=bench
-if [ "${1:-}" = kinematics-reference ] || [ "${1:-}" = codegen ]; then
+if [ "${1:-}" = kinematics-reference ] || [ "${1:-}" = urdf-reference ] || [ "${1:-}" = codegen ]; then
     command=$1
     shift
 fi
 robots=("$@")
-[ ${#robots[@]} -gt 0 ] || [ $command = kinematics-reference ] || robots=(seed_arm puma560 panda_mdh chain12)
+[ ${#robots[@]} -gt 0 ] || [ $command = kinematics-reference ] || [ $command = urdf-reference ] || robots=(seed_arm puma560 panda_mdh chain12)
 target=${CARGO_TARGET_DIR:-$root/target}
 venv=${PIN_VENV:-$target/pinocchio-venv}
 work=$target/pinocchio
@@ -64,6 +69,9 @@ if [ $command = codegen ] && ! "$venv/bin/pip" show --quiet cmeel-cppadcodegen 2
 fi
 if [ $command = kinematics-reference ]; then
     exec "$py" benches/pinocchio/kinematics_reference.py ${robots[@]+"${robots[@]}"}
+fi
+if [ $command = urdf-reference ]; then
+    exec "$py" benches/pinocchio/urdf_reference.py ${robots[@]+"${robots[@]}"}
 fi
 prefix=$("$py" -c "import site; print(site.getsitepackages()[0])")/cmeel.prefix
 [ -d "$prefix/include/pinocchio" ] || { echo "no Pinocchio headers under $prefix" >&2; exit 1; }
