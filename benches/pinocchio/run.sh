@@ -34,7 +34,7 @@
 #    getFrameJacobian) on the 16,384 states of benches/dynamics.rs;
 # 3b. for `codegen`: codegen.cpp has CppADCodeGen trace Pinocchio's rnea,
 #    aba, computeMinverse and computeRNEADerivatives, write C, compile it
-#    with gcc -Ofast -march=native into $CARGO_TARGET_DIR/pinocchio/codegen/
+#    with gcc -Ofast -march=native into $CARGO_TARGET_DIR/pinocchio/cg/
 #    ROBOT/*.so (rebuilt when ROBOT.pin changes), dlopen it, check it as in
 #    3, and time both Pinocchio's evalFunction and the compiled function
 #    alone;
@@ -112,7 +112,7 @@ for robot in "${robots[@]}"; do
         > "$work/$robot.check.txt"
     "$work/bench" "$work/$robot.pin" "$work/$robot.check.txt" "$robot" | tee -a "$work/pinocchio.txt"
     if [ $command = codegen ]; then
-        generated=$work/codegen/$robot
+        generated=$work/cg/$robot
         # A library older than the model is of another model: build anew.
         if [ -d "$generated" ] && [ "$work/$robot.pin" -nt "$generated/stamp" ]; then
             rm -rf "$generated"
