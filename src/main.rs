@@ -76,7 +76,8 @@ enum Command {
     Eval {
         /// the robot file (.yaml or .urdf)
         robot: PathBuf,
-        /// `{"states": [{"q": [...], "qd": [...], "qdd": [...]}, ...]}`
+        /// `{"states": [{"q": [...], "qd": [...], "qdd": [...]}, ...]}`, each state
+        /// optionally with `"applied_tau": [...]` (then its forward dynamics)
         #[arg(long)]
         states: PathBuf,
         #[command(flatten)]
