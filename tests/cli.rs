@@ -236,3 +236,39 @@ fn generate_writes_code_and_counts_operations() {
     let (code, _, err) = robodyn(&["generate", "robots/puma560.yaml", "--json"]);
     assert_eq!(code, 2, "--json without --stats is a usage error: {err}");
 }
+
+/// A robot whose last joint moves nothing (a massless link, no motor) has
+/// a singular mass matrix: `eval` says so for the state instead of printing
+/// `M_inverse` and `forward_dynamics` as nulls or infinities.
+#[test]
+fn eval_names_a_singular_mass_matrix() {
+    let planar = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/planar2.yaml"),
+    )
+    .expect("planar2.yaml");
+    let elbow = planar.find("- name: elbow").expect("the elbow joint");
+    let (shoulder, elbow_part) = planar.split_at(elbow);
+    let massless = elbow_part
+        .replace("mass: 1\n", "mass: 0\n")
+        .replace("\"1 * 0.8 * 0.8 / 12\"", "0");
+    assert_ne!(massless, elbow_part, "the elbow's link was made massless");
+    let robot = temp_file("massless_tip.yaml", &format!("{shoulder}{massless}"));
+    let states = temp_file(
+        "massless_states.json",
+        r#"{"states": [{"q": [0.1, 0.2], "qd": [0, 0], "qdd": [0, 0], "applied_tau": [1, 1]}]}"#,
+    );
+    let (code, out, err) = robodyn(&[
+        "eval",
+        robot.to_str().expect("utf-8"),
+        "--states",
+        states.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(code, 1, "{out}");
+    assert!(out.is_empty(), "{out}");
+    assert!(err.contains("states[0]") && err.contains("mass matrix M(q) is singular"), "{err}");
+    // The same states on the robot with its elbow's mass: forward dynamics exist.
+    let (code, out, err) =
+        robodyn(&["eval", "robots/planar2.yaml", "--states", states.to_str().expect("utf-8")]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("\"forward_dynamics\"") && !out.contains("null"), "{out}");
+}

@@ -138,12 +138,11 @@ pub fn eval(
             fields.insert("applied_tau".into(), json!(applied_tau));
         }
         if let (Some(fixed_size), Value::Object(fields)) = (&fixed_size, &mut result) {
-            fields.extend(fixed_size(&Joints {
-                q: &q,
-                qd: &qd,
-                qdd: &qdd,
-                applied_tau: applied_tau.as_deref(),
-            }));
+            let joints = Joints { q: &q, qd: &qd, qdd: &qdd, applied_tau: applied_tau.as_deref() };
+            fields.extend(
+                fixed_size(&joints)
+                    .map_err(|e| format!("{}: states[{index}]: {e}", states_path.display()))?,
+            );
         }
         results.push(result);
     }
@@ -162,7 +161,7 @@ struct Joints<'a> {
 
 /// The fields of one `eval` state computed with a joint count fixed at
 /// compile time.
-type FixedSizeFields = Box<dyn Fn(&Joints<'_>) -> Map<String, Value>>;
+type FixedSizeFields = Box<dyn Fn(&Joints<'_>) -> Result<Map<String, Value>, String>>;
 
 /// The generic kinematics and solver of `robot` (`Kinematics::<N>`,
 /// `NewtonEuler::<N>`, its joint count dispatched to the const generic here,
@@ -177,8 +176,8 @@ fn fixed_size_fields(robot: &Robot) -> Result<Option<FixedSizeFields>, String> {
                     let solver = NewtonEuler::<$n>::new(robot).map_err(|e| e.to_string())?;
                     Ok(Some(Box::new(move |joints| {
                         let mut fields = tool_fields(&kinematics, joints.q, joints.qd);
-                        fields.extend(dynamics_fields(&solver, joints));
-                        fields
+                        fields.extend(dynamics_fields(&solver, joints)?);
+                        Ok(fields)
                     })))
                 })*
                 _ => Ok(None),
@@ -217,23 +216,30 @@ fn tool_fields<const N: usize>(
 
 /// `M_inverse` (rows), `dtau_dq` and `dtau_dqd` (rows, `[i][j]` = d tau_i /
 /// d q_j) and, when the state gives `applied_tau`, `forward_dynamics` (the
-/// `qdd` those torques produce) at one state of `N` joints.
+/// `qdd` those torques produce) at one state of `N` joints; an error when
+/// `M(q)` is singular, so that neither exists.
 fn dynamics_fields<const N: usize>(
     solver: &impl Dynamics<N>,
     joints: &Joints<'_>,
-) -> Map<String, Value> {
+) -> Result<Map<String, Value>, String> {
     let vector = |values: &[f64]| SVector::<f64, N>::from_iterator(values.iter().copied());
     let (q, qd, qdd) = (vector(joints.q), vector(joints.qd), vector(joints.qdd));
     let mut fields = Map::new();
+    let inverse = solver.mass_matrix_inverse(&q);
+    if !inverse.iter().all(|x| x.is_finite()) {
+        return Err("the mass matrix M(q) is singular (a joint that moves no mass and no motor \
+             inertia): M_inverse and forward_dynamics do not exist"
+            .into());
+    }
     if let Some(applied_tau) = joints.applied_tau {
         let forward = solver.forward_dynamics(&q, &qd, &vector(applied_tau));
         fields.insert("forward_dynamics".into(), json!(forward.as_slice()));
     }
-    fields.insert("M_inverse".into(), json!(rows(&solver.mass_matrix_inverse(&q))));
+    fields.insert("M_inverse".into(), json!(rows(&inverse)));
     let (dtau_dq, dtau_dqd) = solver.inverse_dynamics_derivatives(&q, &qd, &qdd);
     fields.insert("dtau_dq".into(), json!(rows(&dtau_dq)));
     fields.insert("dtau_dqd".into(), json!(rows(&dtau_dqd)));
-    fields
+    Ok(fields)
 }
 
 /// A matrix as a list of its rows.
