@@ -16,12 +16,12 @@
 
 mod common;
 
+use common::host::{criterion_dir, effective_clock_ghz, median_ns};
 use common::{states, Chain12, PandaMdh, Puma560, SeedArm, State, POOL};
 use criterion::{Bencher, BenchmarkId, Criterion};
 use robodyn::kinematics::{Kinematics, ToolKinematics};
 use robodyn::{Dynamics, NewtonEuler};
 use std::hint::black_box;
-use std::path::PathBuf;
 use std::time::{Duration, Instant, SystemTime};
 
 /// The benchmarked functions, in table order.
@@ -195,32 +195,6 @@ fn main() {
     }
 }
 
-/// The rate at which this thread retires a chain of dependent integer adds,
-/// one per cycle on every x86-64 core: the clock it actually gets. On a
-/// quiet core this is the core's clock (2.45 GHz nominal, up to 3.0 GHz
-/// boosted on this machine's EPYC); when the physical core's other
-/// hyperthread is busy (another tenant of the host), it drops to about half,
-/// and every ns figure of the run with it.
-fn effective_clock_ghz() -> Option<f64> {
-    #[cfg(target_arch = "x86_64")]
-    {
-        const ADDS: u64 = 100_000_000;
-        let mut x = 0u64;
-        let began = Instant::now();
-        for _ in 0..ADDS {
-            // SAFETY: one register add, no memory, no stack, no flags read.
-            unsafe { std::arch::asm!("add {0}, 1", inout(reg) x, options(nomem, nostack)) };
-        }
-        let seconds = began.elapsed().as_secs_f64();
-        black_box(x);
-        Some(ADDS as f64 / seconds / 1e9)
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        None
-    }
-}
-
 /// Generic/generated time ratios measured in interleaved bursts.
 ///
 /// Criterion measures each benchmark for about a second, one after the
@@ -300,31 +274,6 @@ impl Paired {
     fn get(&self, name: &str, function: &str) -> Option<f64> {
         self.ratios.get(&format!("{name}/{function}")).copied()
     }
-}
-
-/// Criterion's output folder, as criterion finds it.
-fn criterion_dir() -> PathBuf {
-    if let Some(home) = std::env::var_os("CRITERION_HOME") {
-        return PathBuf::from(home);
-    }
-    if let Some(target) = std::env::var_os("CARGO_TARGET_DIR") {
-        return PathBuf::from(target).join("criterion");
-    }
-    // TARGET/release/deps/dynamics-HASH
-    let exe = std::env::current_exe().unwrap_or_default();
-    exe.ancestors().nth(3).map(|t| t.join("criterion")).unwrap_or_else(|| "target/criterion".into())
-}
-
-/// The median ns per call of one benchmark, if it was measured by this run.
-fn median_ns(dir: &std::path::Path, id: &str, since: SystemTime) -> Option<f64> {
-    let path = dir.join(id).join("new/estimates.json");
-    let modified = std::fs::metadata(&path).and_then(|m| m.modified()).ok()?;
-    if modified < since {
-        return None;
-    }
-    let text = std::fs::read_to_string(&path).ok()?;
-    let json: serde_json::Value = serde_json::from_str(&text).ok()?;
-    json["median"]["point_estimate"].as_f64()
 }
 
 fn summary(since: SystemTime, paired: &Paired) {

@@ -248,9 +248,8 @@ fn eval_names_a_singular_mass_matrix() {
     .expect("planar2.yaml");
     let elbow = planar.find("- name: elbow").expect("the elbow joint");
     let (shoulder, elbow_part) = planar.split_at(elbow);
-    let massless = elbow_part
-        .replace("mass: 1\n", "mass: 0\n")
-        .replace("\"1 * 0.8 * 0.8 / 12\"", "0");
+    let massless =
+        elbow_part.replace("mass: 1\n", "mass: 0\n").replace("\"1 * 0.8 * 0.8 / 12\"", "0");
     assert_ne!(massless, elbow_part, "the elbow's link was made massless");
     let robot = temp_file("massless_tip.yaml", &format!("{shoulder}{massless}"));
     let states = temp_file(

@@ -3,6 +3,8 @@
 //! kinematics, and a pool of random states to cycle through.
 #![allow(dead_code)]
 
+pub mod host;
+
 use robodyn::kinematics::Kinematics;
 use robodyn::nalgebra::SVector;
 use robodyn::NewtonEuler;

@@ -19,7 +19,11 @@
 //! pairs of bursts of 128 calls, alternating which side goes first, median
 //! of the per-pair ratios), with the clock the run got.
 
+#[path = "../../common/host.rs"]
+mod host;
+
 use criterion::{Bencher, BenchmarkId, Criterion};
+use host::{criterion_dir, effective_clock_ghz, median_ns};
 use robodyn::nalgebra::SVector;
 use robodyn::{Dynamics, NewtonEuler};
 use robodyn_articulated_body_bench::{
@@ -28,7 +32,6 @@ use robodyn_articulated_body_bench::{
 use robodyn_testkit::{assert_close, Rng};
 use std::collections::BTreeMap;
 use std::hint::black_box;
-use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant, SystemTime};
 
 /// States in a pool, as `benches/common/mod.rs` has it: enough that neither
@@ -285,52 +288,4 @@ fn summary(ratios: &BTreeMap<String, f64>) {
          from interleaved bursts\n\
          robot      side         LDLT ns    ABA ns  ABA/LDLT   paired\n{table}"
     );
-}
-
-/// Criterion's output folder, as criterion finds it.
-fn criterion_dir() -> PathBuf {
-    if let Some(home) = std::env::var_os("CRITERION_HOME") {
-        return PathBuf::from(home);
-    }
-    if let Some(target) = std::env::var_os("CARGO_TARGET_DIR") {
-        return PathBuf::from(target).join("criterion");
-    }
-    // TARGET/release/deps/articulated_body-HASH
-    let exe = std::env::current_exe().unwrap_or_default();
-    exe.ancestors().nth(3).map(|t| t.join("criterion")).unwrap_or_else(|| "target/criterion".into())
-}
-
-/// The median ns per call of one benchmark, if it was measured by this run.
-fn median_ns(dir: &Path, id: &str, since: SystemTime) -> Option<f64> {
-    let path = dir.join(id).join("new/estimates.json");
-    let modified = std::fs::metadata(&path).and_then(|m| m.modified()).ok()?;
-    if modified < since {
-        return None;
-    }
-    let text = std::fs::read_to_string(&path).ok()?;
-    let json: serde_json::Value = serde_json::from_str(&text).ok()?;
-    json["median"]["point_estimate"].as_f64()
-}
-
-/// The rate at which this thread retires a chain of dependent integer adds,
-/// one per cycle on every x86-64 core: the clock it actually gets (see
-/// `benches/dynamics.rs`).
-fn effective_clock_ghz() -> Option<f64> {
-    #[cfg(target_arch = "x86_64")]
-    {
-        const ADDS: u64 = 100_000_000;
-        let mut x = 0u64;
-        let began = Instant::now();
-        for _ in 0..ADDS {
-            // SAFETY: one register add, no memory, no stack, no flags read.
-            unsafe { std::arch::asm!("add {0}, 1", inout(reg) x, options(nomem, nostack)) };
-        }
-        let seconds = began.elapsed().as_secs_f64();
-        black_box(x);
-        Some(ADDS as f64 / seconds / 1e9)
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        None
-    }
 }
