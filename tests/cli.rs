@@ -265,6 +265,16 @@ fn eval_names_a_singular_mass_matrix() {
     assert_eq!(code, 1, "{out}");
     assert!(out.is_empty(), "{out}");
     assert!(err.contains("states[0]") && err.contains("mass matrix M(q) is singular"), "{err}");
+    // `check` warns about it, naming the joint.
+    let (code, out, err) = robodyn(&["check", robot.to_str().expect("utf-8")]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("warning: the mass matrix is singular at q = 0: joint 2 (elbow)"),
+        "{out}"
+    );
+    let (code, out, err) = robodyn(&["check", "robots/planar2.yaml"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!out.contains("singular"), "{out}");
     // The same states on the robot with its elbow's mass: forward dynamics exist.
     let (code, out, err) =
         robodyn(&["eval", "robots/planar2.yaml", "--states", states.to_str().expect("utf-8")]);

@@ -62,6 +62,9 @@ pub fn check(path: &Path, options: &UrdfOptions) -> Result<String, String> {
             joint.link.mass
         );
     }
+    if let Some(warning) = singular_mass_matrix(&robot) {
+        let _ = writeln!(out, "\nwarning: {warning}");
+    }
     if robot.joints.iter().any(|j| j.motor.is_some()) {
         let _ = writeln!(
             out,
@@ -70,6 +73,27 @@ pub fn check(path: &Path, options: &UrdfOptions) -> Result<String, String> {
         );
     }
     Ok(out)
+}
+
+/// Whether `M(q)` is singular at `q = 0`, and from which joint: the first
+/// pivot of its `L D L^T` factorisation that is not positive (relative to
+/// `M`'s largest diagonal entry), i.e. a joint that moves no mass and no
+/// motor inertia there. Forward dynamics and `M⁻¹` do not exist for it.
+pub fn singular_mass_matrix(robot: &Robot) -> Option<String> {
+    let solver = DynamicNewtonEuler::new(robot);
+    let n = solver.dof();
+    let mut mass = solver.mass_matrix(&vec![0.0; n]).ok()?;
+    let scale = (0..n).filter_map(|i| mass.get(i * n + i)).fold(0.0_f64, |a, &b| a.max(b.abs()));
+    robodyn::ldlt::factor(&mut mass, n, &mut vec![0.0; n]);
+    let joint =
+        (0..n).find(|&j| mass.get(j * n + j).is_none_or(|&d| d.is_nan() || d <= 1e-12 * scale))?;
+    let name = robot.joint_names.get(joint).map_or("", String::as_str);
+    Some(format!(
+        "the mass matrix is singular at q = 0: joint {} ({name}) moves no mass and no motor \
+         inertia there, so forward dynamics and M⁻¹ do not exist (`eval` refuses them, \
+         `simulate` stops)",
+        joint + 1
+    ))
 }
 
 fn read_vector(state: &Value, key: &str, index: usize, dof: usize) -> Result<Vec<f64>, String> {

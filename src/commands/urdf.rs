@@ -56,6 +56,9 @@ pub fn check(path: &Path, options: &UrdfOptions) -> Result<String, String> {
     for warning in &loaded.warnings {
         let _ = writeln!(out, "\nwarning: {warning}");
     }
+    if let Some(warning) = super::singular_mass_matrix(robot) {
+        let _ = writeln!(out, "\nwarning: {warning}");
+    }
     Ok(out)
 }
 
