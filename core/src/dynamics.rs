@@ -195,43 +195,31 @@ impl<const N: usize, S: Real> Dynamics<N, S> for NewtonEuler<N> {
         qd: &SVector<S, N>,
         tau: &SVector<S, N>,
     ) -> SVector<S, N> {
-        let (mut rnea, mut crba) = ([RneaWork::<S>::new(); N], [CrbaWork::<S>::new(); N]);
-        let (mut mass, mut reciprocals) = (SMatrix::<S, N, N>::zeros(), SVector::<S, N>::zeros());
-        let mut work = ForwardWork {
-            rnea: &mut rnea,
-            crba: &mut crba,
-            mass: mass.as_mut_slice(),
-            reciprocals: reciprocals.as_mut_slice(),
-        };
         let mut qdd = SVector::<S, N>::zeros();
-        forward_dynamics::forward_dynamics(
-            &self.bodies,
-            self.gravity,
-            q.as_slice(),
-            qd.as_slice(),
-            tau.as_slice(),
-            &mut work,
-            qdd.as_mut_slice(),
-        );
+        with_forward_work::<S, N>(|work| {
+            forward_dynamics::forward_dynamics(
+                &self.bodies,
+                self.gravity,
+                q.as_slice(),
+                qd.as_slice(),
+                tau.as_slice(),
+                work,
+                qdd.as_mut_slice(),
+            )
+        });
         qdd
     }
 
     fn mass_matrix_inverse(&self, q: &SVector<S, N>) -> SMatrix<S, N, N> {
-        let (mut rnea, mut crba) = ([RneaWork::<S>::new(); N], [CrbaWork::<S>::new(); N]);
-        let (mut mass, mut reciprocals) = (SMatrix::<S, N, N>::zeros(), SVector::<S, N>::zeros());
-        let mut work = ForwardWork {
-            rnea: &mut rnea,
-            crba: &mut crba,
-            mass: mass.as_mut_slice(),
-            reciprocals: reciprocals.as_mut_slice(),
-        };
         let mut inverse = SMatrix::<S, N, N>::zeros();
-        forward_dynamics::mass_matrix_inverse(
-            &self.bodies,
-            q.as_slice(),
-            &mut work,
-            inverse.as_mut_slice(),
-        );
+        with_forward_work::<S, N>(|work| {
+            forward_dynamics::mass_matrix_inverse(
+                &self.bodies,
+                q.as_slice(),
+                work,
+                inverse.as_mut_slice(),
+            )
+        });
         inverse
     }
 
@@ -265,6 +253,19 @@ impl<const N: usize, S: Real> Dynamics<N, S> for NewtonEuler<N> {
         let by_qd = self.full_inverse_dynamics(&lift(q), &seeded(qd), &lift(qdd));
         (rows(by_q), rows(by_qd))
     }
+}
+
+/// Runs `f` on scratch space for [`forward_dynamics`] of `N` joints, on
+/// the stack.
+fn with_forward_work<S: Scalar, const N: usize>(f: impl FnOnce(&mut ForwardWork<'_, S>)) {
+    let (mut rnea, mut crba) = ([RneaWork::<S>::new(); N], [CrbaWork::<S>::new(); N]);
+    let (mut mass, mut reciprocals) = (SMatrix::<S, N, N>::zeros(), SVector::<S, N>::zeros());
+    f(&mut ForwardWork {
+        rnea: &mut rnea,
+        crba: &mut crba,
+        mass: mass.as_mut_slice(),
+        reciprocals: reciprocals.as_mut_slice(),
+    });
 }
 
 /// `viscous * qd + coulomb * sign(qd)`, with `sign(0) = sign(NaN) = 0`
