@@ -19,7 +19,7 @@ use num_traits::{One, Zero};
 macro_rules! lanes {
     (
         $(#[$doc:meta])*
-        $name:ident($simd:ty), $scalar:ty, $lanes:literal, $trig:path
+        $name:ident($simd:ty), $scalar:ty, $lanes:literal, $trig:path, $short_path:path
     ) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Default, PartialEq)]
@@ -178,60 +178,126 @@ macro_rules! lanes {
                 self.to_array().get(i).copied().unwrap_or(0.0)
             }
 
-            /// Entry by entry: the lanes of one entry of every state, then
-            /// one vector (a whole pass through arrays of `LANES` states,
-            /// so that the lane loop unrolls).
+            /// The short path of every angle first, then, only if some lane
+            /// of some angle needs it, the scalar kernel for every angle (so
+            /// that one branch, not one per angle, separates the angles'
+            /// kernels, and they overlap).
+            #[inline(always)]
+            fn sin_cos_n<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
+                let mut sin = [Self::default(); N];
+                let mut cos = [Self::default(); N];
+                let mut slow = false;
+                for ((x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
+                    let (sin_lanes, cos_lanes, slow_lanes) = $short_path(x.to_array());
+                    (*s, *c) = (Self::from_array(sin_lanes), Self::from_array(cos_lanes));
+                    slow |= slow_lanes;
+                }
+                if slow {
+                    for ((x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
+                        (*s, *c) = x.sin_cos();
+                    }
+                }
+                (sin, cos)
+            }
+
+            /// `LANES` entries at a time: one row of `LANES` consecutive
+            /// entries from each state, then a `LANES` x `LANES` transpose in
+            /// registers (`wide`'s `transpose`), so that each state is read
+            /// with full-width loads rather than one lane at a time through
+            /// the stack. Missing states and the entries past the end of the
+            /// matrix are zero.
             #[inline(always)]
             fn pack<const R: usize, const C: usize>(
                 states: &[SMatrix<$scalar, R, C>],
             ) -> SMatrix<Self, R, C> {
                 let mut packed = SMatrix::<Self, R, C>::zeros();
-                if let Ok(states) = <&[SMatrix<$scalar, R, C>; $lanes]>::try_from(states) {
-                    for (entry, value) in packed.as_mut_slice().iter_mut().enumerate() {
-                        let mut lanes = [0.0; $lanes];
-                        for (lane, state) in lanes.iter_mut().zip(states.iter()) {
-                            if let Some(x) = state.as_slice().get(entry) {
-                                *lane = *x;
-                            }
-                        }
-                        *value = Self::from_array(lanes);
-                    }
-                    return packed;
-                }
-                for (entry, value) in packed.as_mut_slice().iter_mut().enumerate() {
-                    let mut lanes = [0.0; $lanes];
-                    for (lane, state) in lanes.iter_mut().zip(states) {
-                        if let Some(x) = state.as_slice().get(entry) {
-                            *lane = *x;
-                        }
-                    }
-                    *value = Self::from_array(lanes);
+                match <&[SMatrix<$scalar, R, C>; $lanes]>::try_from(states) {
+                    Ok(states) => Self::pack_blocks(packed.as_mut_slice(), |lane| states.get(lane)),
+                    Err(_) => Self::pack_blocks(packed.as_mut_slice(), |lane| states.get(lane)),
                 }
                 packed
             }
 
-            /// Entry by entry: one vector's lanes into that entry of each
-            /// state (a whole pass through an array of `LANES` states).
+            /// `LANES` entries at a time: a transpose in registers, then one
+            /// row of consecutive entries into each state of `out`.
             #[inline(always)]
             fn unpack<const R: usize, const C: usize>(
                 packed: &SMatrix<Self, R, C>,
                 out: &mut [SMatrix<$scalar, R, C>],
             ) {
-                if let Ok(out) = <&mut [SMatrix<$scalar, R, C>; $lanes]>::try_from(&mut *out) {
-                    for (entry, value) in packed.as_slice().iter().enumerate() {
-                        for (state, x) in out.iter_mut().zip(value.to_array()) {
-                            if let Some(slot) = state.as_mut_slice().get_mut(entry) {
-                                *slot = x;
-                            }
-                        }
+                match <&mut [SMatrix<$scalar, R, C>; $lanes]>::try_from(&mut *out) {
+                    Ok(out) => Self::unpack_blocks(packed.as_slice(), out),
+                    Err(_) => Self::unpack_blocks(packed.as_slice(), out),
+                }
+            }
+        }
+
+        impl $name {
+            /// The entries of `packed` (column-major), `LANES` at a time, from
+            /// the states that `state(lane)` gives (`None`: a zero state).
+            #[inline(always)]
+            fn pack_blocks<'a, const R: usize, const C: usize>(
+                packed: &mut [$name],
+                state: impl Fn(usize) -> Option<&'a SMatrix<$scalar, R, C>>,
+            ) {
+                let (blocks, rest) = packed.as_chunks_mut::<$lanes>();
+                for (block, values) in blocks.iter_mut().enumerate() {
+                    let rows: [$simd; $lanes] = core::array::from_fn(|lane| {
+                        state(lane)
+                            .and_then(|state| state.as_slice().as_chunks::<$lanes>().0.get(block))
+                            .map_or(<$simd>::splat(0.0), |row| <$simd>::from(*row))
+                    });
+                    for (value, column) in values.iter_mut().zip(<$simd>::transpose(rows)) {
+                        *value = $name(column);
                     }
+                }
+                if rest.is_empty() {
                     return;
                 }
-                for (entry, value) in packed.as_slice().iter().enumerate() {
-                    for (state, x) in out.iter_mut().zip(value.to_array()) {
-                        if let Some(slot) = state.as_mut_slice().get_mut(entry) {
-                            *slot = x;
+                // The last `R * C % LANES` entries, padded with zeros.
+                let rows: [$simd; $lanes] = core::array::from_fn(|lane| {
+                    let mut row = [0.0; $lanes];
+                    if let Some(state) = state(lane) {
+                        let tail = state.as_slice().as_chunks::<$lanes>().1;
+                        for (x, y) in row.iter_mut().zip(tail) {
+                            *x = *y;
                         }
+                    }
+                    <$simd>::from(row)
+                });
+                for (value, column) in rest.iter_mut().zip(<$simd>::transpose(rows)) {
+                    *value = $name(column);
+                }
+            }
+
+            /// The lanes of `packed`'s entries, `LANES` entries at a time,
+            /// into the states of `out` (lane `l` into `out[l]`, as many as
+            /// `out` holds).
+            #[inline(always)]
+            fn unpack_blocks<const R: usize, const C: usize>(
+                packed: &[$name],
+                out: &mut [SMatrix<$scalar, R, C>],
+            ) {
+                let (blocks, rest) = packed.as_chunks::<$lanes>();
+                for (block, values) in blocks.iter().enumerate() {
+                    let rows = <$simd>::transpose(values.map(|value| value.0));
+                    for (state, row) in out.iter_mut().zip(rows) {
+                        if let Some(slot) = state.as_mut_slice().as_chunks_mut::<$lanes>().0.get_mut(block) {
+                            *slot = row.to_array();
+                        }
+                    }
+                }
+                if rest.is_empty() {
+                    return;
+                }
+                let mut columns = [<$simd>::splat(0.0); $lanes];
+                for (column, value) in columns.iter_mut().zip(rest) {
+                    *column = value.0;
+                }
+                for (state, row) in out.iter_mut().zip(<$simd>::transpose(columns)) {
+                    let tail = state.as_mut_slice().as_chunks_mut::<$lanes>().1;
+                    for (slot, x) in tail.iter_mut().zip(row.to_array()) {
+                        *slot = x;
                     }
                 }
             }
@@ -241,10 +307,10 @@ macro_rules! lanes {
 
 lanes! {
     /// Four `f64` states in one value.
-    F64x4(wide::f64x4), f64, 4, crate::trig::sin_cos_n
+    F64x4(wide::f64x4), f64, 4, crate::trig::sin_cos_n, crate::trig::short_path_n
 }
 
 lanes! {
     /// Eight `f32` states in one value.
-    F32x8(wide::f32x8), f32, 8, crate::trig_f32::sin_cos_n
+    F32x8(wide::f32x8), f32, 8, crate::trig_f32::sin_cos_n, crate::trig_f32::short_path_n
 }

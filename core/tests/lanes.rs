@@ -112,3 +112,44 @@ fn constants_are_rounded_once_for_f32() {
         (4, 8, 1, 1)
     );
 }
+
+/// `sin_cos_n` of five angles, as generated code calls it: every lane of
+/// every angle is the scalar `sin_cos`, bit for bit, when no lane needs the
+/// slow path and when one lane of one angle does (the lanes take every
+/// angle's short path first and the slow path once).
+#[test]
+fn sin_cos_n_of_several_angles_is_the_scalar_sin_cos_in_every_lane() {
+    let mut rng = Rng::new(79);
+    for round in 0..4_000 {
+        let mut x64: [[f64; 4]; 5] =
+            core::array::from_fn(|_| core::array::from_fn(|_| rng.uniform(-7.0, 7.0)));
+        let mut x32: [[f32; 8]; 5] =
+            core::array::from_fn(|_| core::array::from_fn(|_| rng.uniform(-7.0, 7.0) as f32));
+        if round % 3 == 0 {
+            x64[round % 5][round % 4] = SLOW_F64[round % SLOW_F64.len()];
+            x32[round % 5][round % 8] = SLOW_F32[round % SLOW_F32.len()];
+        }
+        let (sin, cos) = F64x4::sin_cos_n(x64.map(F64x4::from_array));
+        for (angle, lanes) in x64.iter().enumerate() {
+            for (lane, &x) in lanes.iter().enumerate() {
+                let (s, c) = Scalar::sin_cos(x);
+                assert!(
+                    same_f64(sin[angle].to_array()[lane], s)
+                        && same_f64(cos[angle].to_array()[lane], c),
+                    "F64x4 angle {angle}, lane {lane}, x = {x:e}"
+                );
+            }
+        }
+        let (sin, cos) = F32x8::sin_cos_n(x32.map(F32x8::from_array));
+        for (angle, lanes) in x32.iter().enumerate() {
+            for (lane, &x) in lanes.iter().enumerate() {
+                let (s, c) = Scalar::sin_cos(x);
+                assert!(
+                    same_f32(sin[angle].to_array()[lane], s)
+                        && same_f32(cos[angle].to_array()[lane], c),
+                    "F32x8 angle {angle}, lane {lane}, x = {x:e}"
+                );
+            }
+        }
+    }
+}
