@@ -10,6 +10,8 @@
 //! ```
 //!
 //! Each benchmark is `ROBOT/FUNCTION/VARIANT`, one pass over the whole pool.
+//! `sin_cos_4` and `sin_cos_5` time `sin_cos_n` of that many joint angles
+//! alone: the floor under a batched pass of a function that takes them.
 //! After the run a table gives ns per state (median of 60 passes) and each
 //! variant's speed-up over the generated code called once per `f64` state,
 //! from passes that alternate between the variants (so both sides of a
@@ -23,7 +25,7 @@ use criterion::Criterion;
 use robodyn::batch::Batch;
 use robodyn::lanes::{F32x8, F64x4};
 use robodyn::nalgebra::{SMatrix, SVector};
-use robodyn::Dynamics;
+use robodyn::{Dynamics, Real};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
@@ -160,6 +162,63 @@ where
     }
 }
 
+/// `sin_cos_n` of `A` joint angles alone (`q1..qA`, as generated code
+/// takes them: PUMA 560 inverse dynamics 5, its mass matrix and gravity 4),
+/// one state per call and on both lane types, the angles packed outside
+/// the timing: the part of a batched pass that lanes cannot shrink below
+/// the scalar kernel's cost per lane.
+fn sin_cos_variants<'a, const N: usize, const A: usize>(
+    pool: &'a [common::State<N>],
+) -> Variants<'a> {
+    let angles: Vec<[f64; A]> =
+        pool.iter().map(|s| std::array::from_fn(|i| s.q[(i + 1) % N])).collect();
+    let f64x4: Vec<[F64x4; A]> = angles
+        .chunks(4)
+        .map(|c| {
+            std::array::from_fn(|i| {
+                F64x4::from_array(std::array::from_fn(|l| c.get(l).map_or(0.0, |a| a[i])))
+            })
+        })
+        .collect();
+    let f32x8: Vec<[F32x8; A]> = angles
+        .chunks(8)
+        .map(|c| {
+            std::array::from_fn(|i| {
+                F32x8::from_array(std::array::from_fn(|l| c.get(l).map_or(0.0, |a| a[i] as f32)))
+            })
+        })
+        .collect();
+    vec![
+        ("f64, one state per call", {
+            let mut out = vec![([0.0; A], [0.0; A]); angles.len()];
+            Box::new(move || {
+                for (a, out) in angles.iter().zip(out.iter_mut()) {
+                    *out = <f64 as Real>::sin_cos_n(*a);
+                }
+                black_box(&out);
+            })
+        }),
+        ("F64x4", {
+            let mut out = vec![([F64x4::default(); A], [F64x4::default(); A]); f64x4.len()];
+            Box::new(move || {
+                for (a, out) in f64x4.iter().zip(out.iter_mut()) {
+                    *out = F64x4::sin_cos_n(*a);
+                }
+                black_box(&out);
+            })
+        }),
+        ("F32x8", {
+            let mut out = vec![([F32x8::default(); A], [F32x8::default(); A]); f32x8.len()];
+            Box::new(move || {
+                for (a, out) in f32x8.iter().zip(out.iter_mut()) {
+                    *out = F32x8::sin_cos_n(*a);
+                }
+                black_box(&out);
+            })
+        }),
+    ]
+}
+
 /// Alternating passes of every variant: per variant, the median ns per
 /// state and the median over rounds of the first variant's time over its.
 fn interleaved(variants: &mut Variants<'_>) -> Vec<(f64, f64)> {
@@ -196,8 +255,13 @@ fn bench_robot<const N: usize, G>(
 {
     let generic = common::generic::<N>(name);
     let pool = states::<N>(0x0ba7_c4e5);
-    for function in ["inverse_dynamics", "mass_matrix", "gravity"] {
-        let mut variants = variants(generated, &generic, function, &pool);
+    let functions = ["inverse_dynamics", "mass_matrix", "gravity", "sin_cos_4", "sin_cos_5"];
+    for function in functions {
+        let mut variants = match function {
+            "sin_cos_4" => sin_cos_variants::<N, 4>(&pool),
+            "sin_cos_5" => sin_cos_variants::<N, 5>(&pool),
+            _ => variants(generated, &generic, function, &pool),
+        };
         let mut group = c.benchmark_group(format!("{name}/{function}"));
         group.throughput(criterion::Throughput::Elements(POOL as u64));
         for (label, run) in variants.iter_mut() {

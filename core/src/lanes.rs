@@ -200,39 +200,87 @@ macro_rules! lanes {
                 (sin, cos)
             }
 
-            /// `LANES` entries at a time: one row of `LANES` consecutive
-            /// entries from each state, then a `LANES` x `LANES` transpose in
-            /// registers (`wide`'s `transpose`), so that each state is read
-            /// with full-width loads rather than one lane at a time through
-            /// the stack. Missing states and the entries past the end of the
-            /// matrix are zero.
+            /// With AVX, `LANES` entries at a time: one row of `LANES`
+            /// consecutive entries from each state, then a `LANES` x `LANES`
+            /// transpose in registers (full-width loads, `wide`'s
+            /// `transpose`); without it (SSE2, where `wide` transposes through
+            /// memory), entry by entry. Missing states are zero.
             #[inline(always)]
             fn pack<const R: usize, const C: usize>(
                 states: &[SMatrix<$scalar, R, C>],
             ) -> SMatrix<Self, R, C> {
                 let mut packed = SMatrix::<Self, R, C>::zeros();
+                let by_blocks = cfg!(target_feature = "avx");
+                // A whole array of `LANES` states lets the lane loops unroll.
                 match <&[SMatrix<$scalar, R, C>; $lanes]>::try_from(states) {
-                    Ok(states) => Self::pack_blocks(packed.as_mut_slice(), |lane| states.get(lane)),
-                    Err(_) => Self::pack_blocks(packed.as_mut_slice(), |lane| states.get(lane)),
+                    Ok(states) => Self::pack_into(packed.as_mut_slice(), states, by_blocks),
+                    Err(_) => Self::pack_into(packed.as_mut_slice(), states, by_blocks),
                 }
                 packed
             }
 
-            /// `LANES` entries at a time: a transpose in registers, then one
-            /// row of consecutive entries into each state of `out`.
+            /// As [`Real::pack`] does it, the other way round: with AVX a
+            /// transpose in registers, then one row of consecutive entries
+            /// into each state; without it entry by entry.
             #[inline(always)]
             fn unpack<const R: usize, const C: usize>(
                 packed: &SMatrix<Self, R, C>,
                 out: &mut [SMatrix<$scalar, R, C>],
             ) {
+                let by_blocks = cfg!(target_feature = "avx");
                 match <&mut [SMatrix<$scalar, R, C>; $lanes]>::try_from(&mut *out) {
-                    Ok(out) => Self::unpack_blocks(packed.as_slice(), out),
-                    Err(_) => Self::unpack_blocks(packed.as_slice(), out),
+                    Ok(out) => Self::unpack_from(packed.as_slice(), out, by_blocks),
+                    Err(_) => Self::unpack_from(packed.as_slice(), out, by_blocks),
                 }
             }
         }
 
         impl $name {
+            /// [`Real::pack`] into `packed` from `states` (lane `l` from
+            /// `states[l]`, zero where there is none), by blocks and
+            /// transposes or entry by entry.
+            #[inline(always)]
+            fn pack_into<const R: usize, const C: usize>(
+                packed: &mut [$name],
+                states: &[SMatrix<$scalar, R, C>],
+                by_blocks: bool,
+            ) {
+                if by_blocks {
+                    Self::pack_blocks(packed, |lane| states.get(lane));
+                    return;
+                }
+                for (entry, value) in packed.iter_mut().enumerate() {
+                    let mut lanes = [0.0; $lanes];
+                    for (lane, state) in lanes.iter_mut().zip(states) {
+                        if let Some(x) = state.as_slice().get(entry) {
+                            *lane = *x;
+                        }
+                    }
+                    *value = Self::from_array(lanes);
+                }
+            }
+
+            /// [`Real::unpack`] of `packed` into `out`, by blocks and
+            /// transposes or entry by entry.
+            #[inline(always)]
+            fn unpack_from<const R: usize, const C: usize>(
+                packed: &[$name],
+                out: &mut [SMatrix<$scalar, R, C>],
+                by_blocks: bool,
+            ) {
+                if by_blocks {
+                    Self::unpack_blocks(packed, out);
+                    return;
+                }
+                for (entry, value) in packed.iter().enumerate() {
+                    for (state, x) in out.iter_mut().zip(value.to_array()) {
+                        if let Some(slot) = state.as_mut_slice().get_mut(entry) {
+                            *slot = x;
+                        }
+                    }
+                }
+            }
+
             /// The entries of `packed` (column-major), `LANES` at a time, from
             /// the states that `state(lane)` gives (`None`: a zero state).
             #[inline(always)]
@@ -313,4 +361,73 @@ lanes! {
 lanes! {
     /// Eight `f32` states in one value.
     F32x8(wide::f32x8), f32, 8, crate::trig_f32::sin_cos_n, crate::trig_f32::short_path_n
+}
+
+#[cfg(test)]
+mod tests {
+    //! Both ways of packing and unpacking (by blocks and transposes, which
+    //! builds with AVX take, and entry by entry), on every target: lane `l`
+    //! of entry `e` is entry `e` of state `l`, zero past the last state.
+
+    use super::{F32x8, F64x4};
+    use crate::Real;
+    use nalgebra::SMatrix;
+
+    /// Distinct values, signed zeros and a NaN payload among them, so that
+    /// a misplaced or rounded entry shows in the bits.
+    fn value(lane: usize, entry: usize) -> f64 {
+        match (lane + entry) % 11 {
+            3 => -0.0,
+            7 => f64::from_bits(0x7ff8_0000_0000_0abc),
+            _ => (lane * 1000 + entry) as f64 + 0.25,
+        }
+    }
+
+    macro_rules! round_trip {
+        ($name:ident, $lanes:ty, $scalar:ty, $r:literal, $c:literal) => {{
+            for count in 0..=<$lanes as Real>::LANES {
+                let all: [SMatrix<$scalar, $r, $c>; 8] = core::array::from_fn(|l| {
+                    SMatrix::from_fn(|i, j| value(l, i + $r * j) as $scalar)
+                });
+                let states = &all[..count];
+                for by_blocks in [false, true] {
+                    let mut packed = SMatrix::<$lanes, $r, $c>::zeros();
+                    <$lanes>::pack_into(packed.as_mut_slice(), states, by_blocks);
+                    for (entry, packed) in packed.as_slice().iter().enumerate() {
+                        for (lane, got) in packed.to_array().into_iter().enumerate() {
+                            let want = if lane < count { value(lane, entry) as $scalar } else { 0.0 };
+                            assert_eq!(
+                                got.to_bits(),
+                                want.to_bits(),
+                                "{} {}x{} pack, {count} states, by blocks {by_blocks}, entry {entry}, lane {lane}",
+                                stringify!($name),
+                                $r,
+                                $c
+                            );
+                        }
+                    }
+                    let mut out = [SMatrix::<$scalar, $r, $c>::repeat(9.0); 8];
+                    <$lanes>::unpack_from(packed.as_slice(), &mut out[..count], by_blocks);
+                    let untouched = out[count..].iter().all(|m| m.iter().all(|x| *x == 9.0));
+                    assert!(untouched, "{} unpack wrote past {count} states", stringify!($name));
+                    for (state, (got, want)) in out.iter().zip(states).enumerate() {
+                        let same = got.iter().zip(want.iter()).all(|(a, b)| a.to_bits() == b.to_bits());
+                        assert!(same, "{} unpack, state {state}, by blocks {by_blocks}", stringify!($name));
+                    }
+                }
+            }
+        }};
+    }
+
+    #[test]
+    fn both_ways_of_packing_put_each_state_in_its_lane() {
+        round_trip!(F64x4, F64x4, f64, 6, 1);
+        round_trip!(F64x4, F64x4, f64, 6, 6);
+        round_trip!(F64x4, F64x4, f64, 7, 7);
+        round_trip!(F64x4, F64x4, f64, 3, 1);
+        round_trip!(F32x8, F32x8, f32, 6, 1);
+        round_trip!(F32x8, F32x8, f32, 6, 6);
+        round_trip!(F32x8, F32x8, f32, 7, 7);
+        round_trip!(F32x8, F32x8, f32, 12, 1);
+    }
 }
