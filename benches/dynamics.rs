@@ -95,6 +95,9 @@ fn bench_robot<const N: usize, G: Dynamics<N> + ToolKinematics<N>>(
     function!("tool_pose", kinematics, |k, s| k.tool_pose(black_box(&s.q)));
     function!("tool_jacobian", kinematics, |k, s| k.tool_jacobian(black_box(&s.q)));
     group.finish();
+    if let Some(paired) = paired {
+        paired.measure_forward_over_inverse(name, pool, generated);
+    }
 }
 
 /// Walks the pool: one state per call, never the same twice in a row.
@@ -212,6 +215,8 @@ struct Paired {
     since: SystemTime,
     /// `ROBOT/FUNCTION` -> median generic/generated.
     ratios: std::collections::BTreeMap<String, f64>,
+    /// `ROBOT` -> median generated forward / generated inverse dynamics.
+    forward_over_inverse: std::collections::BTreeMap<String, f64>,
 }
 
 impl Paired {
@@ -219,7 +224,7 @@ impl Paired {
     const PAIRS: usize = 2_000;
 
     fn new(since: SystemTime) -> Self {
-        Self { since, ratios: Default::default() }
+        Self { since, ratios: Default::default(), forward_over_inverse: Default::default() }
     }
 
     /// The median over `PAIRS` burst pairs of generic time / generated time,
@@ -242,20 +247,56 @@ impl Paired {
         if !measured {
             return;
         }
+        let ratio = Self::ratio(pool, generated, generic);
+        self.ratios.insert(format!("{name}/{function}"), ratio);
+    }
+
+    /// The median over `PAIRS` burst pairs of `b`'s time / `a`'s time.
+    fn ratio<const N: usize, R, S>(
+        pool: &[State<N>; POOL],
+        a: &impl Fn(&State<N>) -> R,
+        b: &impl Fn(&State<N>) -> S,
+    ) -> f64 {
         let mut ratios = Vec::with_capacity(Self::PAIRS);
         for pair in 0..Self::PAIRS {
             let start = pair * Self::BURST;
-            let (generated_s, generic_s) = if pair % 2 == 0 {
-                let generated_s = Self::burst(pool, generated, start);
-                (generated_s, Self::burst(pool, generic, start))
+            let (a_s, b_s) = if pair % 2 == 0 {
+                let a_s = Self::burst(pool, a, start);
+                (a_s, Self::burst(pool, b, start))
             } else {
-                let generic_s = Self::burst(pool, generic, start);
-                (Self::burst(pool, generated, start), generic_s)
+                let b_s = Self::burst(pool, b, start);
+                (Self::burst(pool, a, start), b_s)
             };
-            ratios.push(generic_s / generated_s);
+            ratios.push(b_s / a_s);
         }
         ratios.sort_by(f64::total_cmp);
-        self.ratios.insert(format!("{name}/{function}"), ratios[ratios.len() / 2]);
+        ratios[ratios.len() / 2]
+    }
+
+    /// The generated forward dynamics' time over the generated inverse
+    /// dynamics' (issue 11: at most 2x), paired as above, if criterion
+    /// measured both in this run.
+    fn measure_forward_over_inverse<const N: usize, G: Dynamics<N>>(
+        &mut self,
+        name: &str,
+        pool: &[State<N>; POOL],
+        generated: &G,
+    ) {
+        let dir = criterion_dir();
+        let measured = ["inverse_dynamics", "forward_dynamics"].iter().all(|function| {
+            median_ns(&dir, &format!("{name}/{function}/generated"), self.since).is_some()
+        });
+        if !measured {
+            return;
+        }
+        let inverse = |s: &State<N>| {
+            generated.inverse_dynamics(black_box(&s.q), black_box(&s.qd), black_box(&s.qdd))
+        };
+        let forward = |s: &State<N>| {
+            generated.forward_dynamics(black_box(&s.q), black_box(&s.qd), black_box(&s.tau))
+        };
+        let ratio = Self::ratio(pool, &inverse, &forward);
+        self.forward_over_inverse.insert(name.to_string(), ratio);
     }
 
     /// Seconds for `BURST` calls on consecutive states from `start`.
@@ -323,6 +364,11 @@ fn summary(since: SystemTime, paired: &Paired) {
             table.push_str(&format!("trig        {id:<28} {ns:>12.2} ns per call\n"));
             robots.entry("trig").or_insert_with(|| serde_json::json!({}))[id] = ns.into();
         }
+    }
+    for (name, ratio) in &paired.forward_over_inverse {
+        table.push_str(&format!(
+            "{name:<11} generated forward_dynamics / inverse_dynamics, paired: {ratio:.2}x\n"
+        ));
     }
     if table.is_empty() {
         return;

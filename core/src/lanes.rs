@@ -188,9 +188,9 @@ macro_rules! lanes {
                 let mut cos = [Self::default(); N];
                 let mut slow = false;
                 for ((x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
-                    let (sin_lanes, cos_lanes, slow_lanes) = $short_path(x.to_array());
+                    let (mut sin_lanes, mut cos_lanes) = ([0.0; $lanes], [0.0; $lanes]);
+                    slow |= $short_path(&x.to_array(), &mut sin_lanes, &mut cos_lanes) != 0;
                     (*s, *c) = (Self::from_array(sin_lanes), Self::from_array(cos_lanes));
-                    slow |= slow_lanes;
                 }
                 if slow {
                     for ((x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {

@@ -110,8 +110,9 @@ fn nearest_quadrant(x: f64) -> (f64, u64) {
 /// measurably slower.
 #[inline(always)]
 pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-    let (mut sin, mut cos, slow) = short_path_n(x);
-    if slow {
+    let mut sin = [0.0; N];
+    let mut cos = [0.0; N];
+    if short_path_n(&x, &mut sin, &mut cos) != 0 {
         for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
             (*s, *c) = sin_cos(x);
         }
@@ -120,15 +121,13 @@ pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
 }
 
 /// The short path of [`sin_cos_n`] alone, every lane without a branch:
-/// `(sin, cos, slow)`, where `sin` and `cos` are [`sin_cos`]'s results in
-/// every lane when `slow` is false (when it is true, some lane needs the
-/// slow path and the results are not to be used). SIMD lanes
+/// writes `sin` and `cos` and returns `slow`; they are [`sin_cos`]'s
+/// results in every lane when `slow` is 0 (when it is not, some lane needs
+/// the slow path and the results are not to be used). SIMD lanes
 /// ([`crate::lanes`]) run it on every angle first and take the slow path
 /// once, if any lane of any angle needs it.
 #[inline(always)]
-pub fn short_path_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N], bool) {
-    let mut sin = [0.0; N];
-    let mut cos = [0.0; N];
+pub fn short_path_n<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut [f64; N]) -> u64 {
     let mut slow = 0u64;
     for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
         let (k, quadrant) = nearest_quadrant(x);
@@ -142,7 +141,7 @@ pub fn short_path_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N], bool) {
         slow |= u64::from(far | cancels);
         (*s, *c) = finish(hi, lo, quadrant);
     }
-    (sin, cos, slow != 0)
+    slow
 }
 
 /// Everything the short path leaves: cancellation near a multiple of pi/2,

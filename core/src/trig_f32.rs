@@ -54,8 +54,9 @@ pub fn sin_cos(x: f32) -> (f32, f32) {
 /// is out of its range, `libm::sincosf` for that lane.
 #[inline(always)]
 pub fn sin_cos_n<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {
-    let (mut sin, mut cos, slow) = short_path_n(x);
-    if slow {
+    let mut sin = [0.0; N];
+    let mut cos = [0.0; N];
+    if short_path_n(&x, &mut sin, &mut cos) != 0 {
         for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
             #[allow(clippy::neg_cmp_op_on_partial_ord)]
             if !(x.abs() <= FAST_BOUND) {
@@ -67,13 +68,11 @@ pub fn sin_cos_n<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {
 }
 
 /// The short path of [`sin_cos_n`] alone, every lane without a branch:
-/// `(sin, cos, slow)`, where `sin` and `cos` are [`sin_cos`]'s results in
-/// every lane when `slow` is false (when it is true, some lane is out of
+/// writes `sin` and `cos` and returns `slow`; they are [`sin_cos`]'s
+/// results in every lane when `slow` is 0 (when it is not, some lane is out of
 /// the short reduction's range and its results are not to be used).
 #[inline(always)]
-pub fn short_path_n<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N], bool) {
-    let mut sin = [0.0; N];
-    let mut cos = [0.0; N];
+pub fn short_path_n<const N: usize>(x: &[f32; N], sin: &mut [f32; N], cos: &mut [f32; N]) -> u32 {
     let mut slow = 0u32;
     for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
         let shifted = x * FRAC_2_PI + ROUND;
@@ -85,7 +84,7 @@ pub fn short_path_n<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N], bool) {
         slow |= u32::from(far);
         (*s, *c) = finish(r, quadrant);
     }
-    (sin, cos, slow != 0)
+    slow
 }
 
 /// Out of the short reduction's range, infinities and NaN.
