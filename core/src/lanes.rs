@@ -238,7 +238,10 @@ macro_rules! lanes {
         impl $name {
             /// [`Real::pack`] into `packed` from `states` (lane `l` from
             /// `states[l]`, zero where there is none), by blocks and
-            /// transposes or entry by entry.
+            /// transposes or entry by entry. Entry by entry goes through
+            /// whole arrays of lanes (`from_array`, `to_array`), not through
+            /// the trait's default, which takes one `lane(i)` at a time and
+            /// compiles to more instructions.
             #[inline(always)]
             fn pack_into<const R: usize, const C: usize>(
                 packed: &mut [$name],
