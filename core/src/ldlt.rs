@@ -4,8 +4,17 @@
 //! divisions (one reciprocal per pivot), then solves and the inverse from
 //! the factors.
 //!
-//! Matrices are row-major slices of `n * n` entries. [`factor`] reads the
-//! lower triangle and leaves the unit lower factor `L` below the diagonal,
+//! The pivots run from the last index to the first: this is the
+//! factorisation of `P M P`, `P` the reversal of the indices, so
+//! `M = U D U^T` with `U` unit upper triangular. This is Featherstone's
+//! `L^T D L` order (RBDA §6.5). For a chain, the tip's entries are the
+//! shortest expressions of `M` (the tip's inertia alone, often a constant),
+//! so in generated code the chain of dependent divisions starts from them
+//! rather than from `M_00`, which depends on every joint.
+//!
+//! Matrices are row-major slices of `n * n` entries, all in the reversed
+//! order through [`at`] and [`set`]. [`factor`] reads the lower triangle
+//! (of `P M P`) and leaves the unit lower factor `L` below the diagonal,
 //! the pivots `d_j` on it, and their reciprocals `1 / d_j` in a slice of
 //! their own (so that everything after the factorisation multiplies).
 //! Entries outside the slices read as zero and writes there are dropped:
@@ -13,16 +22,29 @@
 
 use crate::Scalar;
 
-/// `m[i][j]`, zero outside.
+/// The slice index of entry `(i, j)` of `P M P`: `M[n-1-i][n-1-j]`
+/// (`None` outside).
 #[inline(always)]
-fn at<S: Scalar>(m: &[S], n: usize, i: usize, j: usize) -> S {
-    m.get(i * n + j).copied().unwrap_or_else(S::zero)
+fn index(n: usize, i: usize, j: usize) -> Option<usize> {
+    Some(reversed(n, i)? * n + reversed(n, j)?)
 }
 
-/// `m[i][j] = value`, dropped outside.
+/// `n - 1 - i` (`None` for `i >= n`).
+#[inline(always)]
+fn reversed(n: usize, i: usize) -> Option<usize> {
+    n.checked_sub(1)?.checked_sub(i)
+}
+
+/// Entry `(i, j)` of `P M P`, zero outside.
+#[inline(always)]
+fn at<S: Scalar>(m: &[S], n: usize, i: usize, j: usize) -> S {
+    index(n, i, j).and_then(|k| m.get(k)).copied().unwrap_or_else(S::zero)
+}
+
+/// Entry `(i, j)` of `P M P` `= value`, dropped outside.
 #[inline(always)]
 fn set<S: Scalar>(m: &mut [S], n: usize, i: usize, j: usize, value: S) {
-    if let Some(entry) = m.get_mut(i * n + j) {
+    if let Some(entry) = index(n, i, j).and_then(|k| m.get_mut(k)) {
         *entry = value;
     }
 }
@@ -57,35 +79,41 @@ pub fn factor<S: Scalar>(m: &mut [S], n: usize, reciprocals: &mut [S]) {
     }
 }
 
-/// Solves `L D L^T x = b` in place (`b` becomes `x`), from [`factor`].
+/// Solves `M x = b` in place (`b` becomes `x`), from [`factor`]: `P b`
+/// and `P x` are read and written through the reversed indices, so the
+/// solve is that of `L D L^T`.
 pub fn solve<S: Scalar>(ldl: &[S], reciprocals: &[S], n: usize, b: &mut [S]) {
-    let get = |b: &[S], i: usize| b.get(i).copied().unwrap_or_else(S::zero);
+    let get =
+        |b: &[S], i: usize| reversed(n, i).and_then(|i| b.get(i)).copied().unwrap_or_else(S::zero);
+    let put = |b: &mut [S], i: usize, value: S| {
+        if let Some(entry) = reversed(n, i).and_then(|i| b.get_mut(i)) {
+            *entry = value;
+        }
+    };
     // L z = b, then w = D^-1 z, then L^T x = w.
     for i in 0..n {
         let mut z = get(b, i);
         for k in 0..i {
             z -= at(ldl, n, i, k) * get(b, k);
         }
-        if let Some(entry) = b.get_mut(i) {
-            *entry = z;
-        }
+        put(b, i, z);
     }
-    for (entry, &r) in b.iter_mut().zip(reciprocals).take(n) {
-        *entry *= r;
+    for (i, &r) in reciprocals.iter().enumerate().take(n) {
+        let w = get(b, i) * r;
+        put(b, i, w);
     }
     for i in (0..n).rev() {
         let mut x = get(b, i);
         for k in i + 1..n {
             x -= at(ldl, n, k, i) * get(b, k);
         }
-        if let Some(entry) = b.get_mut(i) {
-            *entry = x;
-        }
+        put(b, i, x);
     }
 }
 
-/// `M^-1 = L^-T D^-1 L^-1` into `inverse` (full, symmetric), from
-/// [`factor`]; `inverse` may not be `ldl`.
+/// `M^-1` into `inverse` (full, symmetric), from [`factor`]: `(P M P)^-1 =
+/// L^-T D^-1 L^-1` written through the reversed indices is `M^-1`
+/// (`P^-1 = P`); `inverse` may not be `ldl`.
 pub fn inverse<S: Scalar>(ldl: &[S], reciprocals: &[S], n: usize, inverse: &mut [S]) {
     let reciprocal = |k: usize| reciprocals.get(k).copied().unwrap_or_else(S::zero);
     // X = L^-1, unit lower triangular, into the lower triangle of `inverse`:

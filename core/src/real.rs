@@ -92,29 +92,52 @@ impl Real for f64 {
 
     single_lane!();
 
-    /// [`crate::trig::sin_cos_n`]: two angles per SSE2 register. An odd
-    /// count goes pair by pair, the last padded (LLVM keeps an odd-length
-    /// array's lanes scalar), so that callers need not pad.
+    /// [`crate::trig::sin_cos_n`] in register-wide chunks, so that callers
+    /// need not pad: with AVX four angles at a time, the rest as a pair or a
+    /// padded four; without it (SSE2) two at a time, an odd last one padded.
+    /// (LLVM keeps the lanes of an odd-length array scalar, and splits a
+    /// longer one into pairs.)
     #[inline(always)]
     fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+        if cfg!(target_feature = "avx") {
+            return sin_cos_in_chunks::<N, 4>(x);
+        }
         if N.is_multiple_of(2) {
             return crate::trig::sin_cos_n(x);
         }
-        let (mut sin, mut cos) = ([0.0; N], [0.0; N]);
-        let (pairs, last) = x.as_chunks::<2>();
-        let (sin_pairs, sin_last) = sin.as_chunks_mut::<2>();
-        let (cos_pairs, cos_last) = cos.as_chunks_mut::<2>();
-        for ((pair, s), c) in pairs.iter().zip(sin_pairs).zip(cos_pairs) {
-            (*s, *c) = crate::trig::sin_cos_n(*pair);
-        }
-        if let (Some(&x), Some(s), Some(c)) =
-            (last.first(), sin_last.first_mut(), cos_last.first_mut())
-        {
-            let ([sin_x, _], [cos_x, _]) = crate::trig::sin_cos_n([x, 0.0]);
-            (*s, *c) = (sin_x, cos_x);
-        }
-        (sin, cos)
+        sin_cos_in_chunks::<N, 2>(x)
     }
+}
+
+/// `(sin, cos)` of the up to `P` angles `x` into `sin` and `cos`, padded
+/// with zeros to one [`crate::trig::sin_cos_n`] call of `P`.
+#[inline(always)]
+fn padded_sin_cos<const P: usize>(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
+    let mut padded = [0.0; P];
+    padded.iter_mut().zip(x).for_each(|(p, x)| *p = *x);
+    let (s, c) = crate::trig::sin_cos_n(padded);
+    sin.iter_mut().zip(s).for_each(|(out, s)| *out = s);
+    cos.iter_mut().zip(c).for_each(|(out, c)| *out = c);
+}
+
+/// `sin_cos_n` of `x`, `W` angles per [`crate::trig::sin_cos_n`] call; the
+/// last `N % W` padded with zeros to a pair when there are at most two,
+/// to `W` otherwise.
+#[inline(always)]
+fn sin_cos_in_chunks<const N: usize, const W: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    let (mut sin, mut cos) = ([0.0; N], [0.0; N]);
+    let (chunks, rest) = x.as_chunks::<W>();
+    let (sin_chunks, sin_rest) = sin.as_chunks_mut::<W>();
+    let (cos_chunks, cos_rest) = cos.as_chunks_mut::<W>();
+    for ((chunk, s), c) in chunks.iter().zip(sin_chunks).zip(cos_chunks) {
+        (*s, *c) = crate::trig::sin_cos_n(*chunk);
+    }
+    match rest.len() {
+        0 => {}
+        1 | 2 => padded_sin_cos::<2>(rest, sin_rest, cos_rest),
+        _ => padded_sin_cos::<W>(rest, sin_rest, cos_rest),
+    }
+    (sin, cos)
 }
 
 impl Scalar for f32 {

@@ -76,17 +76,20 @@ pub fn check(path: &Path, options: &UrdfOptions) -> Result<String, String> {
 }
 
 /// Whether `M(q)` is singular at `q = 0`, and from which joint: the first
-/// pivot of its `L D L^T` factorisation that is not positive (relative to
-/// `M`'s largest diagonal entry), i.e. a joint that moves no mass and no
-/// motor inertia there. Forward dynamics and `M⁻¹` do not exist for it.
+/// pivot of its factorisation ([`robodyn::ldlt`], from the last joint to
+/// the first) that is not positive (relative to `M`'s largest diagonal
+/// entry), i.e. a joint that moves no mass and no motor inertia there. The
+/// pivots after it are not numbers. Forward dynamics and `M⁻¹` do not
+/// exist for it.
 pub fn singular_mass_matrix(robot: &Robot) -> Option<String> {
     let solver = DynamicNewtonEuler::new(robot);
     let n = solver.dof();
     let mut mass = solver.mass_matrix(&vec![0.0; n]).ok()?;
     let scale = (0..n).filter_map(|i| mass.get(i * n + i)).fold(0.0_f64, |a, &b| a.max(b.abs()));
     robodyn::ldlt::factor(&mut mass, n, &mut vec![0.0; n]);
-    let joint =
-        (0..n).find(|&j| mass.get(j * n + j).is_none_or(|&d| d.is_nan() || d <= 1e-12 * scale))?;
+    let joint = (0..n)
+        .rev()
+        .find(|&j| mass.get(j * n + j).is_none_or(|&d| d.is_nan() || d <= 1e-12 * scale))?;
     let name = robot.joint_names.get(joint).map_or("", String::as_str);
     Some(format!(
         "the mass matrix is singular at q = 0: joint {} ({name}) moves no mass and no motor \
