@@ -17,8 +17,10 @@
 //! (of `P M P`) and leaves the unit lower factor `L` below the diagonal,
 //! the pivots `d_j` on it, and their reciprocals `1 / d_j` in a slice of
 //! their own (so that everything after the factorisation multiplies).
-//! Entries outside the slices read as zero and writes there are dropped:
-//! nothing panics.
+//! In `M`'s own indices, joint `k`'s pivot sits on the slice's diagonal at
+//! `(k, k)`, and `reciprocals[j]` belongs to the `j`-th pivot, joint
+//! `n - 1 - j`. Entries outside the slices read as zero and writes there
+//! are dropped: nothing panics.
 
 use crate::Scalar;
 
