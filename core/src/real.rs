@@ -176,3 +176,45 @@ impl Real for f32 {
         crate::trig_f32::sin_cos_n(x)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    //! Both chunkings of the `f64` `sin_cos_n` (four angles at a time, which
+    //! AVX builds take, and pairs), on every target: each angle's result is
+    //! the scalar `sin_cos`, bit for bit, for every count and with an angle
+    //! on the slow path.
+
+    use super::sin_cos_in_chunks;
+    use crate::trig::sin_cos;
+
+    fn check<const N: usize>(x: [f64; N]) {
+        for (name, (sin, cos)) in
+            [("4", sin_cos_in_chunks::<N, 4>(x)), ("2", sin_cos_in_chunks::<N, 2>(x))]
+        {
+            for (i, &x) in x.iter().enumerate() {
+                let (s, c) = sin_cos(x);
+                assert_eq!(
+                    (sin[i].to_bits(), cos[i].to_bits()),
+                    (s.to_bits(), c.to_bits()),
+                    "chunks of {name}, {N} angles, angle {i} = {x:e}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn every_chunking_gives_the_scalar_sin_cos() {
+        // 1e7 and 3 pi/2 take the slow path.
+        let angles = [0.3, -2.9, 1e7, 1.1, 3.0 * core::f64::consts::FRAC_PI_2, -0.7, 2.2];
+        for start in 0..angles.len() {
+            let at = |i: usize| angles[(start + i) % angles.len()];
+            check::<1>(core::array::from_fn(at));
+            check::<2>(core::array::from_fn(at));
+            check::<3>(core::array::from_fn(at));
+            check::<4>(core::array::from_fn(at));
+            check::<5>(core::array::from_fn(at));
+            check::<6>(core::array::from_fn(at));
+            check::<7>(core::array::from_fn(at));
+        }
+    }
+}
