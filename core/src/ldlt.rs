@@ -13,7 +13,7 @@
 //! rather than from `M_00`, which depends on every joint.
 //!
 //! Matrices are row-major slices of `n * n` entries, all in the reversed
-//! order through [`at`] and [`set`]. [`factor`] reads the lower triangle
+//! order through `at` and `set`. [`factor`] reads the lower triangle
 //! (of `P M P`) and leaves the unit lower factor `L` below the diagonal,
 //! the pivots `d_j` on it, and their reciprocals `1 / d_j` in a slice of
 //! their own (so that everything after the factorisation multiplies).
