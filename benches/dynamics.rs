@@ -16,13 +16,13 @@
 
 mod common;
 
-use common::host::{criterion_dir, effective_clock_ghz, median_ns};
+use common::host::{criterion_dir, effective_clock_ghz, median_ns, paired_ratio};
 use common::{states, Chain12, PandaMdh, Puma560, SeedArm, State, POOL};
 use criterion::{Bencher, BenchmarkId, Criterion};
 use robodyn::kinematics::{Kinematics, ToolKinematics};
 use robodyn::{Dynamics, NewtonEuler};
 use std::hint::black_box;
-use std::time::{Duration, Instant, SystemTime};
+use std::time::{Duration, SystemTime};
 
 /// The benchmarked functions, in table order.
 const FUNCTIONS: [&str; 9] = [
@@ -206,9 +206,9 @@ fn main() {
 /// 1.1-3.0 GHz from one second to the next), the generated and the generic
 /// benchmark of a pair can run at different clock rates, and the ratio of
 /// their medians then mixes speed with luck. Here the two functions run in
-/// alternating bursts of `BURST` calls (about 10-100 µs each) on the same
-/// states, and each pair of bursts gives one ratio; the median of `PAIRS`
-/// such ratios is what the table's "paired" column reports.
+/// alternating bursts (`host::paired_ratio`: 128 calls, about 10-100 µs
+/// each) on the same states, and each pair of bursts gives one ratio; the
+/// median of 2,000 such ratios is what the table's "paired" column reports.
 struct Paired {
     /// When this run started: criterion's estimates written since then are
     /// this run's.
@@ -220,18 +220,13 @@ struct Paired {
 }
 
 impl Paired {
-    const BURST: usize = 128;
-    const PAIRS: usize = 2_000;
-
     fn new(since: SystemTime) -> Self {
         Self { since, ratios: Default::default(), forward_over_inverse: Default::default() }
     }
 
-    /// The median over `PAIRS` burst pairs of generic time / generated time,
-    /// if criterion measured both sides in this run (so a filter such as
-    /// `-- puma560` or `-- gravity` applies here too). The order within a
-    /// pair alternates, so neither side always runs on caches the other
-    /// warmed.
+    /// [`paired_ratio`] of generic time over generated time, if criterion
+    /// measured both sides in this run (so a filter such as `-- puma560` or
+    /// `-- gravity` applies here too).
     fn measure<const N: usize, R>(
         &mut self,
         name: &str,
@@ -247,30 +242,8 @@ impl Paired {
         if !measured {
             return;
         }
-        let ratio = Self::ratio(pool, generated, generic);
+        let ratio = paired_ratio(pool.as_slice(), generated, generic);
         self.ratios.insert(format!("{name}/{function}"), ratio);
-    }
-
-    /// The median over `PAIRS` burst pairs of `b`'s time / `a`'s time.
-    fn ratio<const N: usize, R, S>(
-        pool: &[State<N>; POOL],
-        a: &impl Fn(&State<N>) -> R,
-        b: &impl Fn(&State<N>) -> S,
-    ) -> f64 {
-        let mut ratios = Vec::with_capacity(Self::PAIRS);
-        for pair in 0..Self::PAIRS {
-            let start = pair * Self::BURST;
-            let (a_s, b_s) = if pair % 2 == 0 {
-                let a_s = Self::burst(pool, a, start);
-                (a_s, Self::burst(pool, b, start))
-            } else {
-                let b_s = Self::burst(pool, b, start);
-                (Self::burst(pool, a, start), b_s)
-            };
-            ratios.push(b_s / a_s);
-        }
-        ratios.sort_by(f64::total_cmp);
-        ratios[ratios.len() / 2]
     }
 
     /// The generated forward dynamics' time over the generated inverse
@@ -295,21 +268,8 @@ impl Paired {
         let forward = |s: &State<N>| {
             generated.forward_dynamics(black_box(&s.q), black_box(&s.qd), black_box(&s.tau))
         };
-        let ratio = Self::ratio(pool, &inverse, &forward);
+        let ratio = paired_ratio(pool.as_slice(), inverse, forward);
         self.forward_over_inverse.insert(name.to_string(), ratio);
-    }
-
-    /// Seconds for `BURST` calls on consecutive states from `start`.
-    fn burst<const N: usize, R>(
-        pool: &[State<N>; POOL],
-        call: &impl Fn(&State<N>) -> R,
-        start: usize,
-    ) -> f64 {
-        let began = Instant::now();
-        for i in start..start + Self::BURST {
-            black_box(call(&pool[i % POOL]));
-        }
-        began.elapsed().as_secs_f64()
     }
 
     fn get(&self, name: &str, function: &str) -> Option<f64> {

@@ -56,3 +56,40 @@ pub fn median_ns(dir: &Path, id: &str, since: SystemTime) -> Option<f64> {
     let json: serde_json::Value = serde_json::from_str(&text).ok()?;
     json["median"]["point_estimate"].as_f64()
 }
+
+/// Calls per burst of [`paired_ratio`].
+pub const BURST: usize = 128;
+/// Burst pairs of [`paired_ratio`].
+pub const PAIRS: usize = 2_000;
+
+/// The median over [`PAIRS`] pairs of bursts of `b`'s time / `a`'s time:
+/// [`BURST`] calls each on the same consecutive items of `pool`, the order
+/// within a pair alternating so that neither side always runs on caches the
+/// other warmed. Both sides of each ratio run on the same clock, which a
+/// shared host changes from one second to the next.
+pub fn paired_ratio<T, R, S>(pool: &[T], a: impl Fn(&T) -> R, b: impl Fn(&T) -> S) -> f64 {
+    let mut ratios: Vec<f64> = (0..PAIRS)
+        .map(|pair| {
+            let start = pair * BURST;
+            let (a_s, b_s) = if pair % 2 == 0 {
+                let a_s = burst(pool, &a, start);
+                (a_s, burst(pool, &b, start))
+            } else {
+                let b_s = burst(pool, &b, start);
+                (burst(pool, &a, start), b_s)
+            };
+            b_s / a_s
+        })
+        .collect();
+    ratios.sort_by(f64::total_cmp);
+    ratios[ratios.len() / 2]
+}
+
+/// Seconds for [`BURST`] calls on consecutive items of `pool` from `start`.
+fn burst<T, R>(pool: &[T], call: &impl Fn(&T) -> R, start: usize) -> f64 {
+    let began = Instant::now();
+    for i in start..start + BURST {
+        black_box(call(&pool[i % pool.len()]));
+    }
+    began.elapsed().as_secs_f64()
+}

@@ -23,7 +23,7 @@
 mod host;
 
 use criterion::{Bencher, BenchmarkId, Criterion};
-use host::{criterion_dir, effective_clock_ghz, median_ns};
+use host::{criterion_dir, effective_clock_ghz, median_ns, paired_ratio};
 use robodyn::nalgebra::SVector;
 use robodyn::{Dynamics, NewtonEuler};
 use robodyn_articulated_body_bench::{
@@ -32,14 +32,11 @@ use robodyn_articulated_body_bench::{
 use robodyn_testkit::{assert_close, Rng};
 use std::collections::BTreeMap;
 use std::hint::black_box;
-use std::time::{Duration, Instant, SystemTime};
+use std::time::{Duration, SystemTime};
 
 /// States in a pool, as `benches/common/mod.rs` has it: enough that neither
 /// the compiler nor the branch predictor can learn the inputs.
 const POOL: usize = 16_384;
-/// Calls per burst and burst pairs of a paired ratio.
-const BURST: usize = 128;
-const PAIRS: usize = 2_000;
 /// The agreement asked of the four, relative (`max |a - b| <= TOLERANCE *
 /// max(1, max |a|, max |b|)`).
 const TOLERANCE: f64 = 1e-9;
@@ -136,43 +133,6 @@ fn cycle<const N: usize, R>(b: &mut Bencher, pool: &[State<N>], call: impl Fn(&S
     })
 }
 
-/// Seconds for `BURST` calls on consecutive states from `start`.
-fn burst<const N: usize, R>(
-    pool: &[State<N>],
-    call: &impl Fn(&State<N>) -> R,
-    start: usize,
-) -> f64 {
-    let began = Instant::now();
-    for i in start..start + BURST {
-        black_box(call(&pool[i % pool.len()]));
-    }
-    began.elapsed().as_secs_f64()
-}
-
-/// The median over `PAIRS` pairs of bursts of `aba` time / `ldlt` time,
-/// which goes first alternating from pair to pair.
-fn paired<const N: usize, R>(
-    pool: &[State<N>],
-    ldlt: impl Fn(&State<N>) -> R,
-    aba: impl Fn(&State<N>) -> R,
-) -> f64 {
-    let mut ratios: Vec<f64> = (0..PAIRS)
-        .map(|pair| {
-            let start = pair * BURST;
-            let (ldlt_s, aba_s) = if pair % 2 == 0 {
-                let ldlt_s = burst(pool, &ldlt, start);
-                (ldlt_s, burst(pool, &aba, start))
-            } else {
-                let aba_s = burst(pool, &aba, start);
-                (burst(pool, &ldlt, start), aba_s)
-            };
-            aba_s / ldlt_s
-        })
-        .collect();
-    ratios.sort_by(f64::total_cmp);
-    ratios[ratios.len() / 2]
-}
-
 /// One robot: the check, criterion's four benchmarks and, when measuring,
 /// the two paired ratios (generated, generic) into `paired`.
 fn bench_robot<const N: usize, G: Dynamics<N> + ArticulatedBodies<N>>(
@@ -210,11 +170,12 @@ fn bench_robot<const N: usize, G: Dynamics<N> + ArticulatedBodies<N>>(
                 .all(|a| median_ns(&dir, &format!("{name}/{side}/{a}"), since).is_some())
         };
         if measured("generated") {
-            let ratio = paired(&pool, |s| sides.generated_ldlt(s), |s| sides.generated_aba(s));
+            let ratio =
+                paired_ratio(&pool, |s| sides.generated_ldlt(s), |s| sides.generated_aba(s));
             ratios.insert(format!("{name}/generated"), ratio);
         }
         if measured("generic") {
-            let ratio = paired(&pool, |s| sides.generic_ldlt(s), |s| sides.generic_aba(s));
+            let ratio = paired_ratio(&pool, |s| sides.generic_ldlt(s), |s| sides.generic_aba(s));
             ratios.insert(format!("{name}/generic"), ratio);
         }
     }
