@@ -319,9 +319,11 @@ impl<S: Scalar> Transform<S> {
     /// `self * step`: each row `r` of the rotation becomes `R_step^T r`
     /// ([`Step::to_body`]), so the step's structure is kept.
     pub fn then_step(&self, step: &Step<S>) -> Transform<S> {
-        let rows = [0, 1, 2].map(|i| step.to_body(self.rotation.row(i).transpose()));
+        // Rows by hand, not `[0, 1, 2].map`: the array maps were left as
+        // calls in the `f64` inverse kinematics (callgrind).
+        let row = |i: usize| step.to_body(self.rotation.row(i).transpose()).transpose();
         Transform {
-            rotation: Matrix3::from_rows(&rows.map(|r| r.transpose())),
+            rotation: Matrix3::from_rows(&[row(0), row(1), row(2)]),
             translation: self.rotation * step.origin + self.translation,
         }
     }

@@ -263,9 +263,13 @@ impl PathSampler<6> for LineSampler<'_> {
     }
 
     fn sample(&mut self, t: f64) -> Result<(JointSample<6>, ToolState<6>), PathError> {
-        let (sample, tool) = self.sampler.sample(self.line, t, &self.previous)?;
-        self.previous = sample.q;
-        Ok((sample, tool))
+        // The result as it came (no unpacking and repacking: a copy of some
+        // 600 bytes per sample).
+        let sampled = self.sampler.sample(self.line, t, &self.previous);
+        if let Ok((sample, _)) = &sampled {
+            self.previous = sample.q;
+        }
+        sampled
     }
 }
 

@@ -140,24 +140,25 @@ impl<'d, D> PathAnalysis<'d, D> {
         // sample, `crate::batch`), then each sample in order through the
         // loads, the statistics and the observer.
         const LANES: usize = <F64x4 as Real>::LANES;
-        let mut block: [Option<(JointSample<N>, ToolState<N>)>; LANES] = [None; LANES];
+        // Each sampler result stays where it was written (a slot is some 700
+        // bytes: moving it out and back in was a tenth of the analysis).
+        type Slot<const N: usize> = Option<Result<(JointSample<N>, ToolState<N>), PathError>>;
+        let mut block: [Slot<N>; LANES] = [None; LANES];
         let mut first = 0;
         while first < self.samples {
-            let mut failure = None;
+            let mut failed = false;
             for (k, slot) in block.iter_mut().enumerate() {
                 *slot = None;
-                if failure.is_some() || first + k >= self.samples {
+                if failed || first + k >= self.samples {
                     continue;
                 }
-                match path.sample(self.sample_time(duration, first + k)) {
-                    Ok(sampled) => *slot = Some(sampled),
-                    Err(e) => failure = Some(e),
-                }
+                *slot = Some(path.sample(self.sample_time(duration, first + k)));
+                failed = matches!(slot, Some(Err(_)));
             }
             // Empty slots (past the end, after a failure) compute a zero
             // state whose torque is dropped.
             let state = |k: usize, of: fn(&JointSample<N>) -> SVector<f64, N>| match block.get(k) {
-                Some(Some((sample, _))) => of(sample),
+                Some(Some(Ok((sample, _)))) => of(sample),
                 _ => SVector::zeros(),
             };
             let q: [SVector<f64, N>; LANES] = core::array::from_fn(|k| state(k, |s| s.q));
@@ -171,7 +172,7 @@ impl<'d, D> PathAnalysis<'d, D> {
                 &qdd,
                 &mut robot,
             );
-            let samples = block.iter().map_while(Option::as_ref);
+            let samples = block.iter().map_while(|slot| slot.as_ref()?.as_ref().ok());
             for (k, ((sample, tool), robot)) in samples.zip(&robot).enumerate() {
                 let index = first + k;
                 let t = sample.t;
@@ -194,8 +195,8 @@ impl<'d, D> PathAnalysis<'d, D> {
                 }
                 observe(&PathPoint { index, sample, tool, cases });
             }
-            if let Some(e) = failure {
-                return Err(e);
+            if let Some(Some(Err(e))) = block.iter().find(|slot| matches!(slot, Some(Err(_)))) {
+                return Err(*e);
             }
             first += LANES;
         }

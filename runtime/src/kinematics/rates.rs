@@ -117,8 +117,10 @@ impl WristSplit {
     /// `None` when a block is singular (a zero determinant or a non-finite
     /// one).
     pub(crate) fn new(frames: &WorldFrames<6>, wrist_centre: &Vector3<f64>) -> Option<Self> {
-        let [z1, z2, z3, z4, z5, z6] = frames.bodies.map(|f| f.z_axis());
-        let [p1, p2, p3, ..] = frames.bodies.map(|f| f.translation);
+        let [b1, b2, b3, b4, b5, b6] = &frames.bodies;
+        let (z1, z2, z3) = (b1.z_axis(), b2.z_axis(), b3.z_axis());
+        let (z4, z5, z6) = (b4.z_axis(), b5.z_axis(), b6.z_axis());
+        let (p1, p2, p3) = (b1.translation, b2.translation, b3.translation);
         let lever = |z: &Vector3<f64>, p: Vector3<f64>| z.cross(&(wrist_centre - p));
         let arm = Matrix3::from_columns(&[lever(&z1, p1), lever(&z2, p2), lever(&z3, p3)]);
         let wrist = Matrix3::from_columns(&[z4, z5, z6]);

@@ -87,13 +87,13 @@ impl SphericalWristIk {
         };
 
         let theta1 = self.theta1(&setup, hint);
-        let d1 = theta1.map(|t| term(0, wrap(t - g.offsets[0])));
+        let d1 = both(theta1, |t| term(0, wrap(t - g.offsets[0])));
         for (s, d1, theta1) in nearest_first(d1, theta1) {
             if !better(d1, 4 * s, &best) {
                 continue;
             }
             let Ok(arms) = self.elbows(&setup, s == 1, theta1, hint) else { continue };
-            let d3 = arms.map(|a| d1 + term(1, a[1]) + term(2, a[2]));
+            let d3 = both(arms, |a| d1 + term(1, a[1]) + term(2, a[2]));
             for (e, d3, arm) in nearest_first(d3, arms) {
                 let arm_index = 2 * s + e;
                 if !better(d3, 2 * arm_index, &best) {
@@ -101,8 +101,8 @@ impl SphericalWristIk {
                 }
                 let arm = self.arm_pose(arm, r06);
                 let shared = self.wrist_shared(&arm.m);
-                let starts = [false, true].map(|w| self.wrist_start(&shared, w, hint));
-                let d5 = starts.map(|w| d3 + term(3, w.q[0]) + term(4, w.q[1]));
+                let starts = both([false, true], |w| self.wrist_start(&shared, w, hint));
+                let d5 = both(starts, |w| d3 + term(3, w.q[0]) + term(4, w.q[1]));
                 for (w, d5, start) in nearest_first(d5, starts) {
                     let index = 2 * arm_index + w;
                     if !better(d5, index, &best) {
@@ -365,6 +365,12 @@ impl SphericalWristIk {
         };
         (error, WorldFrames { bodies, tool })
     }
+}
+
+/// `[f(a), f(b)]`: `[T; 2]::map`, which is left as a call here (callgrind).
+#[inline(always)]
+fn both<T, U>([a, b]: [T; 2], mut f: impl FnMut(T) -> U) -> [U; 2] {
+    [f(a), f(b)]
 }
 
 /// The two branches of a choice, each with its bit and partial distance,
