@@ -285,50 +285,63 @@ impl<const N: usize> PathStatistics<N> {
         qdd: &SVector<f64, N>,
         tau: &SVector<f64, N>,
     ) -> Result<(), SampleError> {
+        // Slices, not nalgebra's iterators, and one loop per quantity: this
+        // runs for every sample of every load, and each loop runs on SIMD
+        // lanes.
+        let (q, qd, qdd, tau) = (q.as_slice(), qd.as_slice(), qdd.as_slice(), tau.as_slice());
         // `x * 0` is ±0 for a finite `x` and NaN otherwise, so one sum tells
-        // whether all are finite, without a branch per value. Plain indices,
-        // not nalgebra's iterators: this runs for every sample of every load.
-        let mut zero = t * 0.0;
-        for i in 0..N {
-            zero += q[i] * 0.0 + qd[i] * 0.0 + qdd[i] * 0.0 + tau[i] * 0.0;
-        }
-        let finite = zero == 0.0;
-        if !finite {
+        // whether all are finite, without a branch per value.
+        let values = q.iter().zip(qd).zip(qdd).zip(tau);
+        let zero = values.clone().fold(t * 0.0, |zero, (((q, qd), qdd), tau)| {
+            zero + (q * 0.0 + qd * 0.0 + qdd * 0.0 + tau * 0.0)
+        });
+        if zero != 0.0 {
             return Err(SampleError::NonFinite { t });
         }
         if self.samples > 0 && t < self.last_time {
             return Err(SampleError::TimeOrder { previous: self.last_time, t });
         }
         let first = self.samples == 0;
-        let dt = if first { 0.0 } else { t - self.last_time };
         let r = &mut self.running;
         if first {
-            r.min_position = (*q).into();
-            r.max_position = (*q).into();
+            update(&mut r.min_position, q, |_, q| q);
+            update(&mut r.max_position, q, |_, q| q);
         }
-        for i in 0..N {
-            let (qi, qdi, taui) = (q[i], qd[i], tau[i]);
-            let power = taui * qdi;
-            // On the first sample `dt = 0` and the previous values are 0: the
-            // integrals and the range stay as they are.
-            let previous_power = r.last_tau[i] * r.last_qd[i];
-            r.energy[i] += 0.5 * dt * (libm::fabs(previous_power) + libm::fabs(power));
-            r.net_work[i] += 0.5 * dt * (previous_power + power);
-            r.torque_squared[i] += 0.5 * dt * (r.last_tau[i] * r.last_tau[i] + taui * taui);
-            r.min_position[i] = r.min_position[i].min(qi);
-            r.max_position[i] = r.max_position[i].max(qi);
-            r.max_velocity[i] = r.max_velocity[i].max(libm::fabs(qdi));
-            r.max_acceleration[i] = r.max_acceleration[i].max(libm::fabs(qdd[i]));
-            r.max_torque[i] = r.max_torque[i].max(libm::fabs(taui));
-            r.peak_power[i] = r.peak_power[i].max(libm::fabs(power));
-            r.last_tau[i] = taui;
-            r.last_qd[i] = qdi;
+        // On the first sample `dt = 0` and the previous values are 0: the
+        // integrals stay 0.
+        let half_dt = 0.5 * if first { 0.0 } else { t - self.last_time };
+        let mut power = [0.0; N];
+        let mut previous_power = [0.0; N];
+        for (((p, p0), (&tau, &qd)), (&tau0, &qd0)) in power
+            .iter_mut()
+            .zip(&mut previous_power)
+            .zip(tau.iter().zip(qd))
+            .zip(r.last_tau.iter().zip(&r.last_qd))
+        {
+            *p = tau * qd;
+            *p0 = tau0 * qd0;
         }
+        for ((e, p0), p) in r.energy.iter_mut().zip(&previous_power).zip(&power) {
+            *e += half_dt * (libm::fabs(*p0) + libm::fabs(*p));
+        }
+        for ((w, p0), p) in r.net_work.iter_mut().zip(&previous_power).zip(&power) {
+            *w += half_dt * (p0 + p);
+        }
+        for ((s, tau0), tau) in r.torque_squared.iter_mut().zip(&r.last_tau).zip(tau) {
+            *s += half_dt * (tau0 * tau0 + tau * tau);
+        }
+        update(&mut r.min_position, q, f64::min);
+        update(&mut r.max_position, q, f64::max);
+        update(&mut r.max_velocity, qd, |m, qd| m.max(libm::fabs(qd)));
+        update(&mut r.max_acceleration, qdd, |m, qdd| m.max(libm::fabs(qdd)));
+        update(&mut r.max_torque, tau, |m, tau| m.max(libm::fabs(tau)));
+        update(&mut r.peak_power, &power, |m, p| m.max(libm::fabs(p)));
+        update(&mut r.last_tau, tau, |_, tau| tau);
+        update(&mut r.last_qd, qd, |_, qd| qd);
         if self.checks_limits {
-            for (i, (violations, limits)) in
-                self.violations.iter_mut().zip(&self.limits).enumerate()
-            {
-                check_limits(violations, limits, i, t, [q[i], qd[i], qdd[i], tau[i]]);
+            let joints = self.violations.iter_mut().zip(&self.limits).enumerate();
+            for ((i, (violations, limits)), (((&q, &qd), &qdd), &tau)) in joints.zip(values) {
+                check_limits(violations, limits, i, t, [q, qd, qdd, tau]);
             }
         }
         if first {
@@ -360,28 +373,27 @@ impl<const N: usize> PathStatistics<N> {
 
     /// The statistics of joint `i` (0-based), `None` out of range.
     pub fn joint(&self, i: usize) -> Option<JointStatistics> {
-        if i >= N {
-            return None;
-        }
         let r = &self.running;
+        let at = |quantity: &[f64; N]| quantity.get(i).copied();
         let duration = self.duration();
+        let last_tau = at(&r.last_tau)?;
         let rms_torque = if duration > 0.0 {
-            libm::sqrt((r.torque_squared[i] / duration).max(0.0))
+            libm::sqrt((at(&r.torque_squared)? / duration).max(0.0))
         } else if self.samples > 0 {
-            libm::fabs(r.last_tau[i])
+            libm::fabs(last_tau)
         } else {
             0.0
         };
         Some(JointStatistics {
-            min_position: r.min_position[i],
-            max_position: r.max_position[i],
-            max_velocity: r.max_velocity[i],
-            max_acceleration: r.max_acceleration[i],
-            max_torque: r.max_torque[i],
+            min_position: at(&r.min_position)?,
+            max_position: at(&r.max_position)?,
+            max_velocity: at(&r.max_velocity)?,
+            max_acceleration: at(&r.max_acceleration)?,
+            max_torque: at(&r.max_torque)?,
             rms_torque,
-            peak_power: r.peak_power[i],
-            energy: r.energy[i],
-            net_work: r.net_work[i],
+            peak_power: at(&r.peak_power)?,
+            energy: at(&r.energy)?,
+            net_work: at(&r.net_work)?,
         })
     }
 
@@ -420,6 +432,14 @@ impl<const N: usize> PathStatistics<N> {
     /// Whether any bound was exceeded.
     pub fn has_violations(&self) -> bool {
         self.violations().next().is_some()
+    }
+}
+
+/// `out[i] = f(out[i], x[i])` for every joint `i`.
+#[inline(always)]
+fn update<const N: usize>(out: &mut [f64; N], x: &[f64], f: impl Fn(f64, f64) -> f64) {
+    for (out, &x) in out.iter_mut().zip(x) {
+        *out = f(*out, x);
     }
 }
 
