@@ -4,6 +4,7 @@
 //! ([`JointPathSampler`]), each with the tool's kinematics for the loads.
 
 use super::load::{ToolMotion, ToolState};
+use crate::kinematics::inverse::NearSolution;
 use crate::kinematics::{IkError, SphericalWristIk, ToolKinematics, WristSplit};
 use crate::trajectory::{CartesianLine, JointTrajectory};
 use core::fmt;
@@ -189,7 +190,8 @@ impl<'a> CartesianSampler<'a> {
             return Err(fail(IkError::NonFinite));
         }
         let target = Transform { rotation: *c.rotation.matrix(), translation: c.position };
-        let solution = self.ik.solve_near_frame(&target, previous_q).map_err(fail)?;
+        let mut solution = NearSolution::UNSOLVED;
+        self.ik.solve_near_frame(&target, previous_q, &mut solution).map_err(fail)?;
         let q = solution.q;
         // Closed form: for this structure J is singular exactly at these.
         if let Some(e) = self.ik.singularity(&q) {

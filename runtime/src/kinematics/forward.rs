@@ -3,7 +3,7 @@
 //! [`robodyn_core::kinematics`] (the same functions the code generator
 //! traces into `tool_pose` and `tool_jacobian`).
 
-use nalgebra::{Isometry3, SMatrix, SVector, Vector6};
+use nalgebra::{Isometry3, Matrix3, SMatrix, SVector, Vector3, Vector6};
 use robodyn_core::body::BodyModel;
 use robodyn_core::kinematics::{self as chain, ToolKinematics};
 use robodyn_core::Transform;
@@ -33,6 +33,17 @@ pub(crate) struct WorldFrames<const N: usize> {
     pub(crate) bodies: [Transform<f64>; N],
     /// the tool in the world
     pub(crate) tool: Transform<f64>,
+}
+
+impl<const N: usize> WorldFrames<N> {
+    /// Every frame the world's: space for a solve to write frames into.
+    pub(crate) const IDENTITY: Self = {
+        let identity = Transform {
+            rotation: Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0),
+            translation: Vector3::new(0.0, 0.0, 0.0),
+        };
+        WorldFrames { bodies: [identity; N], tool: identity }
+    };
 }
 
 impl<const N: usize> Kinematics<N> {

@@ -63,27 +63,34 @@ pub(super) struct Wrist {
 }
 
 impl SphericalWristIk {
-    /// The verified solution nearest to `previous` (see
-    /// [`SphericalWristIk::solve_near`]), or `None` if no branch gives one.
-    /// Candidates are ranked by `(squared distance, branch index)`; the
-    /// partial sums of the squared distance over joints 1, 1-3 and 1-5 are
-    /// lower bounds of a branch's, so a shoulder, arm or wrist branch whose
-    /// partial sum does not beat the best so far is not solved further.
+    /// Writes into `out` the verified solution nearest to `previous` (see
+    /// [`SphericalWristIk::solve_near`]); `false` if no branch gives one
+    /// (`out` then holds nothing of use). Candidates are ranked by
+    /// `(squared distance, branch index)`; the partial sums of the squared
+    /// distance over joints 1, 1-3 and 1-5 are lower bounds of a branch's,
+    /// so a shoulder, arm or wrist branch whose partial sum does not beat the
+    /// best so far is not solved further.
+    ///
+    /// The first candidate's check writes its frames straight into `out`
+    /// (along a path it is the only one): a solution is some 750 bytes, and
+    /// moving it through `Option`s and `Result`s cost more than the check.
     pub(super) fn nearest(
         &self,
         p: &Vector3<f64>,
         r06: &Matrix3<f64>,
         target: &Transform<f64>,
         previous: &SVector<f64, 6>,
-    ) -> Option<NearSolution> {
+        out: &mut NearSolution,
+    ) -> bool {
         let g = &self.geometry;
         let hint = Some(previous);
-        let setup = self.arm_setup(p).ok()?;
+        let Ok(setup) = self.arm_setup(p) else { return false };
         let term = |i: usize, q: f64| square(unwrap_to(q, previous[i]) - previous[i]);
-        let mut best: Option<(f64, usize, NearSolution)> = None;
-        let better = |d: f64, index: usize, best: &Option<(f64, usize, NearSolution)>| match best {
+        // `(distance, index)` of the solution in `out`.
+        let mut best: Option<(f64, usize)> = None;
+        let better = |d: f64, index: usize, best: &Option<(f64, usize)>| match best {
             None => true,
-            Some((bd, bi, _)) => d < *bd || (d == *bd && index < *bi),
+            Some((bd, bi)) => d < *bd || (d == *bd && index < *bi),
         };
 
         let theta1 = self.theta1(&setup, hint);
@@ -113,18 +120,31 @@ impl SphericalWristIk {
                     if !better(distance, index, &best) {
                         continue;
                     }
-                    let (error, frames) = self.check(&arm, &wrist, target);
+                    let error = if best.is_none() {
+                        self.check(&arm, &wrist, target, &mut out.frames)
+                    } else {
+                        // `out` holds the best so far: check elsewhere.
+                        let mut frames = WorldFrames::IDENTITY;
+                        let error = self.check(&arm, &wrist, target, &mut frames);
+                        if verified(error) {
+                            out.frames = frames;
+                        }
+                        error
+                    };
                     if verified(error) {
                         let [q1, q2, q3] = arm.q;
                         let [q4, q5, q6] = wrist.q;
-                        let q = SVector::<f64, 6>::new(q1, q2, q3, q4, q5, q6)
+                        out.q = SVector::<f64, 6>::new(q1, q2, q3, q4, q5, q6)
                             .zip_map(previous, unwrap_to);
-                        best = Some((distance, index, self.near_solution(q, frames)));
+                        best = Some((distance, index));
                     }
                 }
             }
         }
-        best.map(|(_, _, found)| found)
+        if best.is_some() {
+            out.wrist_centre = self.wrist_centre_of(&out.frames);
+        }
+        best.is_some()
     }
 
     /// What the arm branches share for a wrist centre `p` in the frame of
@@ -329,14 +349,16 @@ impl SphericalWristIk {
 
     /// Forward kinematics of a solution from the trigonometry the solve
     /// computed (only `theta6`'s is new): the world frames of the bodies and
-    /// of the tool, and the position error (m) and largest rotation-matrix
-    /// entry error against `target` (infinite if not finite).
+    /// of the tool, written into `frames`, and the position error (m) and
+    /// largest rotation-matrix entry error against `target` (infinite if not
+    /// finite).
     pub(super) fn check(
         &self,
         arm: &ArmPose,
         wrist: &Wrist,
         target: &Transform<f64>,
-    ) -> ((f64, f64), WorldFrames<6>) {
+        frames: &mut WorldFrames<6>,
+    ) -> (f64, f64) {
         let [.., b4, b5, b6] = &self.kin.bodies;
         let [step1, step2, step3] = arm.steps;
         let [(c4, s4), (c5, s5)] = wrist.trig;
@@ -349,21 +371,20 @@ impl SphericalWristIk {
             Step::revolute(b5, s5, c5),
             Step::revolute(b6, s6, c6),
         ];
-        let mut bodies = [Transform::identity(); 6];
         let mut current = self.kin.base;
-        for (frame, step) in bodies.iter_mut().zip(&steps) {
+        for (frame, step) in frames.bodies.iter_mut().zip(&steps) {
             current = current.then_step(step);
             *frame = current;
         }
         let tool = current.then(&self.kin.tool);
+        frames.tool = tool;
         let position = (tool.translation - target.translation).norm();
         let rotation = (tool.rotation - target.rotation).amax();
-        let error = if position.is_finite() && rotation.is_finite() {
+        if position.is_finite() && rotation.is_finite() {
             (position, rotation)
         } else {
             (f64::INFINITY, f64::INFINITY)
-        };
-        (error, WorldFrames { bodies, tool })
+        }
     }
 }
 

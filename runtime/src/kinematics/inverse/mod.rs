@@ -163,6 +163,15 @@ pub(crate) struct NearSolution {
     pub(crate) wrist_centre: Vector3<f64>,
 }
 
+impl NearSolution {
+    /// Before a solve writes one.
+    pub(crate) const UNSOLVED: NearSolution = NearSolution {
+        q: SVector::<f64, 6>::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        frames: WorldFrames::IDENTITY,
+        wrist_centre: Vector3::new(0.0, 0.0, 0.0),
+    };
+}
+
 impl SphericalWristIk {
     /// The tolerance of the singularity checks of the joint-rate functions
     /// and of [`SphericalWristIk::singularity`]: `|sin q5|`, `|sin elbow|`
@@ -222,24 +231,28 @@ impl SphericalWristIk {
         pose: &Isometry3<f64>,
         previous: &SVector<f64, 6>,
     ) -> Result<SVector<f64, 6>, IkError> {
-        self.solve_near_frame(&Transform::from_isometry(pose), previous).map(|s| s.q)
+        let mut solution = NearSolution::UNSOLVED;
+        self.solve_near_frame(&Transform::from_isometry(pose), previous, &mut solution)?;
+        Ok(solution.q)
     }
 
-    /// [`SphericalWristIk::solve_near`] for a tool pose as a frame, with the
-    /// world frames of the solution.
+    /// [`SphericalWristIk::solve_near`] for a tool pose as a frame, written
+    /// into `out` with the world frames of the solution (in place: see
+    /// `branches.rs::nearest`).
     pub(crate) fn solve_near_frame(
         &self,
         target: &Transform<f64>,
         previous: &SVector<f64, 6>,
-    ) -> Result<NearSolution, IkError> {
+        out: &mut NearSolution,
+    ) -> Result<(), IkError> {
         if !all_finite(previous.iter()) || !target.is_finite() {
             return Err(IkError::NonFinite);
         }
         let t06 = self.base_to_wrist(target);
         let g = &self.geometry;
         let p = g.first_inverse.apply(&t06.apply(&g.wrist_in_6));
-        if let Some(found) = self.nearest(&p, &t06.rotation, target, previous) {
-            return Ok(found);
+        if self.nearest(&p, &t06.rotation, target, previous, out) {
+            return Ok(());
         }
         // No branch verified (or none reaches): the full search, for its
         // error. (It finds what the pruned search found, so an `Ok` here is
@@ -260,12 +273,15 @@ impl SphericalWristIk {
             position_error: f64::INFINITY,
             rotation_error: f64::INFINITY,
         })?;
-        Ok(self.near_solution(q, self.kin.world_frames(&q)))
+        out.q = q;
+        out.frames = self.kin.world_frames(&q);
+        out.wrist_centre = self.wrist_centre_of(&out.frames);
+        Ok(())
     }
 
-    fn near_solution(&self, q: SVector<f64, 6>, frames: WorldFrames<6>) -> NearSolution {
-        let wrist_centre = frames.bodies[5].apply(&self.geometry.wrist_in_6);
-        NearSolution { q, frames, wrist_centre }
+    /// Where axes 4, 5 and 6 meet, for the world frames of a configuration.
+    fn wrist_centre_of(&self, frames: &WorldFrames<6>) -> Vector3<f64> {
+        frames.bodies[5].apply(&self.geometry.wrist_in_6)
     }
 
     /// Body frame 6 in frame 0 for a tool pose in the world.
@@ -288,6 +304,7 @@ impl SphericalWristIk {
         let arms = self.solve_arm(&p, hint)?;
 
         let mut out = IkSolutions { branches: [None; 8] };
+        let mut frames = WorldFrames::IDENTITY;
         let mut best_error = (f64::INFINITY, f64::INFINITY);
         // Branch `2 arm + wrist`: the two wrist branches of each arm in turn.
         for (arm, branches) in arms.iter().zip(out.branches.chunks_exact_mut(2)) {
@@ -297,7 +314,7 @@ impl SphericalWristIk {
             for (wrist_flipped, branch) in [false, true].into_iter().zip(branches) {
                 let start = self.wrist_start(&shared, wrist_flipped, hint);
                 let wrist = self.wrist_finish(&arm.m, &start);
-                let (error, _) = self.check(&arm, &wrist, target);
+                let error = self.check(&arm, &wrist, target, &mut frames);
                 if verified(error) {
                     let [q1, q2, q3] = arm.q;
                     let [q4, q5, q6] = wrist.q;
