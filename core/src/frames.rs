@@ -318,6 +318,7 @@ impl<S: Scalar> Transform<S> {
 
     /// `self * step`: each row `r` of the rotation becomes `R_step^T r`
     /// ([`Step::to_body`]), so the step's structure is kept.
+    #[inline]
     pub fn then_step(&self, step: &Step<S>) -> Transform<S> {
         // Rows by hand, not `[0, 1, 2].map`: the array maps were left as
         // calls in the `f64` inverse kinematics (callgrind).

@@ -154,13 +154,18 @@ impl Load {
             let a_c =
                 tool.linear_acceleration() + omega_dot.cross(&r) + omega.cross(&omega.cross(&r));
             let f = (a_c - gravity_world) * p.mass;
-            // In tool axes: I_c (R^T wd) + (R^T w) x (I_c R^T w), then back to the world.
-            let inertia = p.inertia.matrix();
-            let w_t = rotation.tr_mul(&omega);
-            let wd_t = rotation.tr_mul(&omega_dot);
-            let n_c = rotation * (inertia * wd_t + w_t.cross(&(inertia * w_t)));
             force -= f;
-            moment -= n_c + r.cross(&f);
+            if has_inertia {
+                // In tool axes: I_c (R^T wd) + (R^T w) x (I_c R^T w), then back to the world.
+                let inertia = p.inertia.matrix();
+                let w_t = rotation.tr_mul(&omega);
+                let wd_t = rotation.tr_mul(&omega_dot);
+                let n_c = rotation * (inertia * wd_t + w_t.cross(&(inertia * w_t)));
+                moment -= n_c + r.cross(&f);
+            } else {
+                // A point mass: `N = 0`.
+                moment -= r.cross(&f);
+            }
         }
         Vector6::new(force.x, force.y, force.z, moment.x, moment.y, moment.z)
     }
