@@ -84,6 +84,29 @@ where
                     black_box(&tau);
                 })
             }),
+            ("generated F32x8, states packed beforehand", {
+                // The pass without packing and unpacking: what the lanes'
+                // arithmetic alone costs.
+                let pack = |v: &[SVector<f32, N>]| -> Vec<SVector<F32x8, N>> {
+                    v.chunks(8)
+                        .map(|c| {
+                            SVector::from_fn(|i, _| {
+                                F32x8::from_array(std::array::from_fn(|l| {
+                                    c.get(l).map_or(0.0, |s| s[i])
+                                }))
+                            })
+                        })
+                        .collect()
+                };
+                let (q, qd, qdd) = (pack(&q32), pack(&qd32), pack(&qdd32));
+                let mut out = vec![SVector::<F32x8, N>::zeros(); q.len()];
+                Box::new(move || {
+                    for (((q, qd), qdd), out) in q.iter().zip(&qd).zip(&qdd).zip(out.iter_mut()) {
+                        *out = Dynamics::<N, F32x8>::inverse_dynamics(generated, q, qd, qdd);
+                    }
+                    black_box(&out);
+                })
+            }),
             (
                 "generated F32x8",
                 Box::new(move || {
