@@ -206,7 +206,6 @@ impl<'a> CartesianSampler<'a> {
 
         let bodies = self.ik.kinematics().bodies();
         let frames = &solution.frames;
-        let jacobian = frames.jacobian(bodies);
         let singular = || {
             fail(IkError::SingularJacobian {
                 smallest_singular_value: 0.0,
@@ -217,18 +216,22 @@ impl<'a> CartesianSampler<'a> {
         let qd = split.solve(&xd).ok_or_else(singular)?;
         let qdd =
             split.solve(&(xdd - frames.bias_acceleration(bodies, &qd))).ok_or_else(singular)?;
-        let tool = ToolState {
-            jacobian,
-            motion: ToolMotion {
-                // Where the solved joints put the tool (the commanded pose to
-                // within the inverse kinematics' check).
-                position: frames.tool.translation,
-                rotation: c.rotation,
-                twist: xd,
-                acceleration: xdd,
+        // One expression, built where the caller receives it (a named
+        // `ToolState` first was one more copy of it per sample).
+        Ok((
+            JointSample { t, q, qd, qdd },
+            ToolState {
+                jacobian: frames.jacobian(bodies),
+                motion: ToolMotion {
+                    // Where the solved joints put the tool (the commanded pose
+                    // to within the inverse kinematics' check).
+                    position: frames.tool.translation,
+                    rotation: c.rotation,
+                    twist: xd,
+                    acceleration: xdd,
+                },
             },
-        };
-        Ok((JointSample { t, q, qd, qdd }, tool))
+        ))
     }
 }
 
