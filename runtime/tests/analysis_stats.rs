@@ -273,3 +273,54 @@ fn empty_and_single_sample_statistics_are_finite() {
     assert_eq!((s.rms_torque, s.energy, s.peak_power, s.max_velocity), (3.0, 0.0, 6.0, 2.0));
     assert_eq!((one.start_time(), one.duration()), (0.7, 0.0));
 }
+
+#[test]
+fn each_joint_keeps_its_own_statistics_and_any_joint_can_reject_a_sample() {
+    // Three joints with different motions, fed together, against each
+    // joint's motion fed alone: the per-joint accumulators must not mix.
+    let motion = |t: f64, j: usize| {
+        let j = j as f64;
+        let q = (1.0 + j) * t * t - 0.5 * j;
+        let qd = 2.0 * (1.0 + j) * t;
+        let qdd = 2.0 * (1.0 + j) - 3.0 * j * t;
+        let tau = (j - 1.0) * 4.0 + libm::sin(3.0 * t + j);
+        [q, qd, qdd, tau]
+    };
+    let times = uniform_times(1.3, 41);
+    let mut together = PathStatistics::<3>::new();
+    let mut alone = [PathStatistics::<1>::new(); 3];
+    for &t in &times {
+        let values: [[f64; 4]; 3] = core::array::from_fn(|j| motion(t, j));
+        let of = |k: usize| SVector::<f64, 3>::from_fn(|j, _| values[j][k]);
+        together.push(t, &of(0), &of(1), &of(2), &of(3)).unwrap();
+        for (stats, [q, qd, qdd, tau]) in alone.iter_mut().zip(values) {
+            stats.push(t, &v1(q), &v1(qd), &v1(qdd), &v1(tau)).unwrap();
+        }
+    }
+    for (j, stats) in alone.iter().enumerate() {
+        assert_eq!(together.joint(j), stats.joint(0), "joint {j}");
+        assert_eq!(together.cumulative_energy()[j], stats.cumulative_energy()[0], "joint {j}");
+    }
+    assert!(together.joint(3).is_none());
+    // A NaN or an infinity in any entry of any joint rejects the sample.
+    let before = together;
+    for joint in 0..3 {
+        for entry in 0..4 {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut values: [[f64; 4]; 3] = core::array::from_fn(|j| motion(2.0, j));
+                values[joint][entry] = bad;
+                let of = |k: usize| SVector::<f64, 3>::from_fn(|j, _| values[j][k]);
+                let pushed = together.push(2.0, &of(0), &of(1), &of(2), &of(3));
+                assert!(
+                    matches!(pushed, Err(SampleError::NonFinite { t }) if t == 2.0),
+                    "joint {joint}, entry {entry}, {bad}"
+                );
+            }
+        }
+    }
+    assert_eq!(together, before);
+    // The largest finite values are accepted (the finite check must not
+    // overflow).
+    let big = SVector::<f64, 3>::repeat(f64::MAX);
+    assert!(together.push(2.0, &big, &big, &big, &big).is_ok());
+}
