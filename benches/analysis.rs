@@ -1,7 +1,8 @@
 //! Wall-clock benchmark (criterion) of the default analysis, issue 5's
 //! acceptance: the seed paper's scenario (method.md, Table 2) with three
 //! loads and 2,001 samples, inverse kinematics and generated dynamics, no
-//! plots. Target: under 5 ms per full analysis.
+//! plots. Targets: under 5 ms per full analysis (issue 5), then 1 ms
+//! (issue 10; README "Batches of states" says where it stands).
 //!
 //! ```text
 //! cargo bench --bench analysis                 # everything, about 20 s
