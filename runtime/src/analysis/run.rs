@@ -140,8 +140,9 @@ impl<'d, D> PathAnalysis<'d, D> {
         // sample, `crate::batch`), then each sample in order through the
         // loads, the statistics and the observer.
         const LANES: usize = <F64x4 as Real>::LANES;
-        // Each sampler result stays where it was written (a slot is some 700
-        // bytes: moving it out and back in was a tenth of the analysis).
+        // Each sampler result stays in the slot it was written to (one is
+        // some 700 bytes, and unpacking it into another slot was a copy per
+        // sample).
         type Slot<const N: usize> = Option<Result<(JointSample<N>, ToolState<N>), PathError>>;
         let mut block: [Slot<N>; LANES] = [None; LANES];
         let mut first = 0;

@@ -201,8 +201,10 @@ pub struct PathStatistics<const N: usize> {
 
 /// What [`PathStatistics`] accumulates, one array per quantity (joint `i`
 /// at index `i`): `push` updates each quantity of all joints in one loop,
-/// which the compiler runs on SIMD lanes. (An array of per-joint structs took
-/// five times the instructions, callgrind on `benches/analysis.rs`.)
+/// which the compiler runs on SIMD lanes. (With an array of per-joint
+/// structs and nalgebra's iterators a call took four times the
+/// instructions: 1,360 against 380 for six joints, callgrind on
+/// `benches/analysis.rs`.)
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Running<const N: usize> {
     min_position: [f64; N],
@@ -307,9 +309,7 @@ impl<const N: usize> PathStatistics<N> {
             update(&mut r.min_position, q, |_, q| q);
             update(&mut r.max_position, q, |_, q| q);
         }
-        // On the first sample `dt = 0` and the previous values are 0: the
-        // integrals stay 0.
-        let half_dt = 0.5 * if first { 0.0 } else { t - self.last_time };
+        let half_dt = 0.5 * (t - self.last_time);
         let mut power = [0.0; N];
         let mut previous_power = [0.0; N];
         for (((p, p0), (&tau, &qd)), (&tau0, &qd0)) in power
@@ -321,14 +321,17 @@ impl<const N: usize> PathStatistics<N> {
             *p = tau * qd;
             *p0 = tau0 * qd0;
         }
-        for ((e, p0), p) in r.energy.iter_mut().zip(&previous_power).zip(&power) {
-            *e += half_dt * (libm::fabs(*p0) + libm::fabs(*p));
-        }
-        for ((w, p0), p) in r.net_work.iter_mut().zip(&previous_power).zip(&power) {
-            *w += half_dt * (p0 + p);
-        }
-        for ((s, tau0), tau) in r.torque_squared.iter_mut().zip(&r.last_tau).zip(tau) {
-            *s += half_dt * (tau0 * tau0 + tau * tau);
+        // The integrals start at the second sample.
+        if !first {
+            for ((e, p0), p) in r.energy.iter_mut().zip(&previous_power).zip(&power) {
+                *e += half_dt * (libm::fabs(*p0) + libm::fabs(*p));
+            }
+            for ((w, p0), p) in r.net_work.iter_mut().zip(&previous_power).zip(&power) {
+                *w += half_dt * (p0 + p);
+            }
+            for ((s, tau0), tau) in r.torque_squared.iter_mut().zip(&r.last_tau).zip(tau) {
+                *s += half_dt * (tau0 * tau0 + tau * tau);
+            }
         }
         update(&mut r.min_position, q, f64::min);
         update(&mut r.max_position, q, f64::max);
