@@ -28,6 +28,14 @@ pub mod trajectory;
 #[cfg(feature = "macros")]
 pub use robodyn_macros::robot_dynamics;
 
+/// No NaN and no infinity among `values`. `x * 0` is ±0 for a finite `x`
+/// and NaN otherwise, so one sum decides, without a branch per value; pass
+/// slices (`as_slice().iter()`), not nalgebra's matrix iterators, where it
+/// runs per sample.
+pub(crate) fn all_finite<'a>(values: impl IntoIterator<Item = &'a f64>) -> bool {
+    values.into_iter().fold(0.0, |zero, x| zero + x * 0.0) == 0.0
+}
+
 /// What generated code needs from the runtime. Not a public API: its contents
 /// change with the code generator.
 #[doc(hidden)]

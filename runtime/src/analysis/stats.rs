@@ -20,6 +20,7 @@
 //!
 //! Everything lives in fixed-size arrays: no allocation.
 
+use crate::all_finite;
 use core::fmt;
 use nalgebra::SVector;
 use robodyn_core::model::JointLimits;
@@ -291,13 +292,8 @@ impl<const N: usize> PathStatistics<N> {
         // runs for every sample of every load, and each loop runs on SIMD
         // lanes.
         let (q, qd, qdd, tau) = (q.as_slice(), qd.as_slice(), qdd.as_slice(), tau.as_slice());
-        // `x * 0` is ±0 for a finite `x` and NaN otherwise, so one sum tells
-        // whether all are finite, without a branch per value.
-        let values = q.iter().zip(qd).zip(qdd).zip(tau);
-        let zero = values.clone().fold(t * 0.0, |zero, (((q, qd), qdd), tau)| {
-            zero + (q * 0.0 + qd * 0.0 + qdd * 0.0 + tau * 0.0)
-        });
-        if zero != 0.0 {
+        let finite = t.is_finite() & all_finite(q) & all_finite(qd) & all_finite(qdd);
+        if !(finite & all_finite(tau)) {
             return Err(SampleError::NonFinite { t });
         }
         if self.samples > 0 && t < self.last_time {
@@ -343,6 +339,7 @@ impl<const N: usize> PathStatistics<N> {
         update(&mut r.last_qd, qd, |_, qd| qd);
         if self.checks_limits {
             let joints = self.violations.iter_mut().zip(&self.limits).enumerate();
+            let values = q.iter().zip(qd).zip(qdd).zip(tau);
             for ((i, (violations, limits)), (((&q, &qd), &qdd), &tau)) in joints.zip(values) {
                 check_limits(violations, limits, i, t, [q, qd, qdd, tau]);
             }

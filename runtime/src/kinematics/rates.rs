@@ -5,6 +5,7 @@
 
 use super::error::IkError;
 use super::forward::{Kinematics, WorldFrames};
+use crate::all_finite;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 
 impl Kinematics<6> {
@@ -40,10 +41,6 @@ impl Kinematics<6> {
         let qdd = lu_solve(&j, &(xdd - jd * qd))?;
         Ok((qd, qdd))
     }
-}
-
-pub(crate) fn all_finite<'a>(mut values: impl Iterator<Item = &'a f64>) -> bool {
-    values.all(|x| x.is_finite())
 }
 
 /// The smallest and largest singular values of `j`, `None` if the SVD does not converge.
@@ -126,7 +123,7 @@ impl WristSplit {
         let wrist = Matrix3::from_columns(&[z4, z5, z6]);
         let arm_inverse = arm.try_inverse()?;
         let wrist_inverse = wrist.try_inverse()?;
-        if !(arm_inverse.iter().chain(wrist_inverse.iter()).all(|x| x.is_finite())) {
+        if !all_finite(arm_inverse.as_slice().iter().chain(wrist_inverse.as_slice())) {
             return None;
         }
         Some(WristSplit {
@@ -144,7 +141,7 @@ impl WristSplit {
         let arm = self.arm_inverse * (linear - angular.cross(&self.r));
         let wrist = self.wrist_inverse * (angular - self.arm_axes * arm);
         let x = SVector::<f64, 6>::new(arm.x, arm.y, arm.z, wrist.x, wrist.y, wrist.z);
-        if all_finite(x.iter()) {
+        if all_finite(x.as_slice()) {
             Some(x)
         } else {
             None

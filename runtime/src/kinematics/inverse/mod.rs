@@ -41,7 +41,7 @@ mod structure;
 
 use super::error::IkError;
 use super::forward::{Kinematics, WorldFrames};
-use super::rates::all_finite;
+use crate::all_finite;
 use core::f64::consts::PI;
 use nalgebra::{Isometry3, SVector, Vector3};
 use robodyn_core::Transform;
@@ -245,7 +245,7 @@ impl SphericalWristIk {
         previous: &SVector<f64, 6>,
         out: &mut NearSolution,
     ) -> Result<(), IkError> {
-        if !all_finite(previous.iter()) || !target.is_finite() {
+        if !all_finite(previous.as_slice()) || !target.is_finite() {
             return Err(IkError::NonFinite);
         }
         let t06 = self.base_to_wrist(target);

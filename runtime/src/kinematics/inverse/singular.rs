@@ -4,8 +4,8 @@
 
 use super::structure::sign;
 use super::{Branch, SphericalWristIk};
+use crate::all_finite;
 use crate::kinematics::error::IkError;
-use crate::kinematics::rates::all_finite;
 use nalgebra::{SVector, Vector6};
 
 /// How close a configuration is to each singularity of the structure.

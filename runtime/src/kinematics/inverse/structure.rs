@@ -2,9 +2,9 @@
 //! geometry it precomputes for them.
 
 use super::{SphericalWristIk, ANGLE_TOL, LENGTH_TOL};
+use crate::all_finite;
 use crate::kinematics::error::{IkError, Unsupported};
 use crate::kinematics::forward::Kinematics;
-use crate::kinematics::rates::all_finite;
 use nalgebra::{Matrix3, Vector3};
 use robodyn_core::body::{BodyModel, DhStep, JointMotion};
 use robodyn_core::frames::Step;
