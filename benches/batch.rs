@@ -10,6 +10,8 @@
 //! ```
 //!
 //! Each benchmark is `ROBOT/FUNCTION/VARIANT`, one pass over the whole pool.
+//! `generated F32x8, states packed beforehand` runs the inverse dynamics on
+//! states packed outside the timing: the lanes' arithmetic alone.
 //! `sin_cos_4` and `sin_cos_5` time `sin_cos_n` of that many joint angles
 //! alone: the floor under a batched pass of a function that takes them.
 //! After the run a table gives ns per state (median of 60 passes) and each
