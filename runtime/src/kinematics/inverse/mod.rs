@@ -367,3 +367,79 @@ pub(crate) fn unwrap_to(x: f64, reference: f64) -> f64 {
         x + 2.0 * PI * libm::round((reference - x) / (2.0 * PI))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use core::f64::consts::FRAC_PI_2;
+    use robodyn_core::body::{build_bodies, BodyModel};
+    use robodyn_core::model::{Convention, Joint, JointType, Payload, Pose};
+
+    /// The PUMA 560's table (standard D-H, m).
+    fn puma() -> Kinematics<6> {
+        let revolute = |a: f64, alpha: f64, d: f64| Joint {
+            joint_type: JointType::Revolute,
+            a,
+            alpha,
+            d,
+            ..Joint::default()
+        };
+        let joints = [
+            revolute(0.0, FRAC_PI_2, 0.67183),
+            revolute(0.4318, 0.0, 0.0),
+            revolute(0.0203, -FRAC_PI_2, 0.15005),
+            revolute(0.0, FRAC_PI_2, 0.4318),
+            revolute(0.0, -FRAC_PI_2, 0.0),
+            revolute(0.0, 0.0, 0.0),
+        ];
+        let mut bodies = [BodyModel::EMPTY; 6];
+        let tool = build_bodies(
+            Convention::Standard,
+            &joints,
+            &Pose::IDENTITY,
+            &Payload::default(),
+            &mut bodies,
+        );
+        Kinematics::new(bodies, &Transform::identity(), &tool)
+    }
+
+    #[test]
+    fn the_frames_of_a_near_solution_are_those_of_its_joints() {
+        // `solve_near_frame` writes the frames of the first verified
+        // candidate in place and, when a later one is nearer, copies its
+        // frames over them: either way they must be the returned joints'.
+        // Previous configurations far from the pose make later candidates
+        // win often.
+        let kin = puma();
+        let ik = SphericalWristIk::new(&kin).unwrap();
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut uniform = move |scale: f64| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            scale * (2.0 * (state >> 11) as f64 / (1u64 << 53) as f64 - 1.0)
+        };
+        let mut solved = 0;
+        for case in 0..2000 {
+            let q = SVector::<f64, 6>::from_fn(|_, _| uniform(PI));
+            let previous = SVector::<f64, 6>::from_fn(|_, _| uniform(7.0));
+            let target = kin.world_frames(&q).tool;
+            let mut out = NearSolution::UNSOLVED;
+            if ik.solve_near_frame(&target, &previous, &mut out).is_err() {
+                continue;
+            }
+            solved += 1;
+            let expected = kin.world_frames(&out.q);
+            let frames = expected.bodies.iter().chain([&expected.tool]);
+            let written = out.frames.bodies.iter().chain([&out.frames.tool]);
+            for (i, (e, w)) in frames.zip(written).enumerate() {
+                let error =
+                    (e.rotation - w.rotation).amax().max((e.translation - w.translation).amax());
+                assert!(error < 1e-9, "case {case}, frame {i}: {error}");
+            }
+            let centre = expected.bodies[5].apply(&ik.geometry.wrist_in_6);
+            assert!((centre - out.wrist_centre).amax() < 1e-9, "case {case}: wrist centre");
+        }
+        assert!(solved > 1900, "{solved} of 2000 poses solved");
+    }
+}
