@@ -14,10 +14,13 @@ fn bits<T: Copy + Into<f64>, const R: usize, const C: usize>(m: &SMatrix<T, R, C
     m.iter().map(|&x| x.into().to_bits()).collect()
 }
 
-/// `count` random states of lane type `S::Lane`; state 2 (when there is
-/// one) has a joint angle far from 0, where the `sin_cos` kernels take
-/// their slow path, so that one lane of a pass takes it and the others do
-/// not.
+/// `count` random states of lane type `S::Lane`. Three of them (when there
+/// are that many) have one joint angle where the `sin_cos` kernels take
+/// their slow path, so that one lane of one angle takes it and the other
+/// lanes and angles do not: state 2 its first joint far from 0, state 3 a
+/// middle joint at pi (the `f64` kernel's cancellation near a multiple of
+/// pi/2, a joint held at 180 degrees) and state 4 its last joint far
+/// below 0.
 fn states<const N: usize, S: Real>(rng: &mut Rng, count: usize) -> [Vec<SVector<S::Lane, N>>; 3]
 where
     S::Lane: From<f32>,
@@ -31,6 +34,12 @@ where
     let (qd, qdd) = (draw(3.0), draw(10.0));
     if let Some(state) = q.get_mut(2) {
         state[0] = S::Lane::from(1.0e5);
+    }
+    if let Some(state) = q.get_mut(3) {
+        state[N / 2] = S::Lane::from(core::f32::consts::PI);
+    }
+    if let Some(state) = q.get_mut(4) {
+        state[N - 1] = S::Lane::from(-2.5e4);
     }
     [q, qd, qdd]
 }

@@ -19,7 +19,7 @@ use num_traits::{One, Zero};
 macro_rules! lanes {
     (
         $(#[$doc:meta])*
-        $name:ident($simd:ty), $scalar:ty, $lanes:literal, $trig:path, $short_path:path
+        $name:ident($simd:ty), $scalar:ty, $lanes:literal, $trig:path, $short_path:path, $slow_lanes:path
     ) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Default, PartialEq)]
@@ -179,22 +179,28 @@ macro_rules! lanes {
             }
 
             /// The short path of every angle first, then, only if some lane
-            /// of some angle needs it, the scalar kernel for every angle (so
-            /// that one branch, not one per angle, separates the angles'
-            /// kernels, and they overlap).
+            /// of some angle needs it, the slow path for those lanes alone
+            /// (so that one branch, not one per angle, separates the angles'
+            /// kernels, and they overlap; and a joint held at pi costs its
+            /// own lane's slow path, not every angle's again).
             #[inline(always)]
             fn sin_cos_n<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
                 let mut sin = [Self::default(); N];
                 let mut cos = [Self::default(); N];
-                let mut slow = false;
-                for ((x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
+                // Which angles have a lane that needs the slow path.
+                let mut slow = [false; N];
+                let angles = x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()).zip(slow.iter_mut());
+                for (((x, s), c), slow) in angles {
                     let (mut sin_lanes, mut cos_lanes) = ([0.0; $lanes], [0.0; $lanes]);
-                    slow |= $short_path(&x.to_array(), &mut sin_lanes, &mut cos_lanes) != 0;
+                    *slow = $short_path(&x.to_array(), &mut sin_lanes, &mut cos_lanes) != 0;
                     (*s, *c) = (Self::from_array(sin_lanes), Self::from_array(cos_lanes));
                 }
-                if slow {
-                    for ((x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
-                        (*s, *c) = x.sin_cos();
+                if slow.contains(&true) {
+                    let angles = x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()).zip(slow);
+                    for (((x, s), c), _) in angles.filter(|(_, slow)| *slow) {
+                        let (mut sin_lanes, mut cos_lanes) = (s.to_array(), c.to_array());
+                        $slow_lanes(&x.to_array(), &mut sin_lanes, &mut cos_lanes);
+                        (*s, *c) = (Self::from_array(sin_lanes), Self::from_array(cos_lanes));
                     }
                 }
                 (sin, cos)
@@ -358,12 +364,14 @@ macro_rules! lanes {
 
 lanes! {
     /// Four `f64` states in one value.
-    F64x4(wide::f64x4), f64, 4, crate::trig::sin_cos_n, crate::trig::short_path_n
+    F64x4(wide::f64x4), f64, 4, crate::trig::sin_cos_n, crate::trig::short_path_n,
+    crate::trig::slow_lanes_n
 }
 
 lanes! {
     /// Eight `f32` states in one value.
-    F32x8(wide::f32x8), f32, 8, crate::trig_f32::sin_cos_n, crate::trig_f32::short_path_n
+    F32x8(wide::f32x8), f32, 8, crate::trig_f32::sin_cos_n, crate::trig_f32::short_path_n,
+    crate::trig_f32::slow_lanes_n
 }
 
 #[cfg(test)]

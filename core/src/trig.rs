@@ -113,9 +113,7 @@ pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
     if short_path_n(&x, &mut sin, &mut cos) != 0 {
-        for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
-            (*s, *c) = sin_cos(x);
-        }
+        slow_lanes_n(&x, &mut sin, &mut cos);
     }
     (sin, cos)
 }
@@ -130,18 +128,40 @@ pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
 pub fn short_path_n<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut [f64; N]) -> u64 {
     let mut slow = 0u64;
     for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
-        let (k, quadrant) = nearest_quadrant(x);
-        let t = x - k * PIO2_1;
-        let w = k * PIO2_1T;
-        let hi = t - w;
-        let lo = (t - hi) - w;
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
-        let far = !(x.abs() <= FAST_BOUND);
-        let cancels = hi.abs() < CANCELLATION * k.abs().min(1.0);
-        slow |= u64::from(far | cancels);
+        let (hi, lo, quadrant, needs_slow_path) = short_reduction(x);
+        slow |= u64::from(needs_slow_path);
         (*s, *c) = finish(hi, lo, quadrant);
     }
     slow
+}
+
+/// After [`short_path_n`] reported a slow lane: the slow path for the lanes
+/// that need it, the others kept. A joint held at a multiple of pi/2 (at
+/// pi, say) needs it on every call; recomputing only its own lane, not
+/// every lane of every angle, keeps that call about as fast as any other.
+#[inline(always)]
+pub fn slow_lanes_n<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut [f64; N]) {
+    for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
+        if short_reduction(x).3 {
+            (*s, *c) = sin_cos_slow(x);
+        }
+    }
+}
+
+/// fdlibm's first round of the reduction (as in [`sin_cos`]): `x = k pi/2
+/// + hi + lo`, `k mod 4` in the low bits of `quadrant`, and whether `x`
+/// needs [`sin_cos_slow`] instead (out of range, or cancellation).
+#[inline(always)]
+fn short_reduction(x: f64) -> (f64, f64, u64, bool) {
+    let (k, quadrant) = nearest_quadrant(x);
+    let t = x - k * PIO2_1;
+    let w = k * PIO2_1T;
+    let hi = t - w;
+    let lo = (t - hi) - w;
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    let far = !(x.abs() <= FAST_BOUND);
+    let cancels = hi.abs() < CANCELLATION * k.abs().min(1.0);
+    (hi, lo, quadrant, far | cancels)
 }
 
 /// Everything the short path leaves: cancellation near a multiple of pi/2,

@@ -57,14 +57,21 @@ pub fn sin_cos_n<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
     if short_path_n(&x, &mut sin, &mut cos) != 0 {
-        for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
-            #[allow(clippy::neg_cmp_op_on_partial_ord)]
-            if !(x.abs() <= FAST_BOUND) {
-                (*s, *c) = far_sin_cos(x);
-            }
-        }
+        slow_lanes_n(&x, &mut sin, &mut cos);
     }
     (sin, cos)
+}
+
+/// After [`short_path_n`] reported a slow lane: `libm::sincosf` for the
+/// lanes out of the short reduction's range, the others kept.
+#[inline(always)]
+pub fn slow_lanes_n<const N: usize>(x: &[f32; N], sin: &mut [f32; N], cos: &mut [f32; N]) {
+    for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !(x.abs() <= FAST_BOUND) {
+            (*s, *c) = far_sin_cos(x);
+        }
+    }
 }
 
 /// The short path of [`sin_cos_n`] alone, every lane without a branch:
