@@ -113,7 +113,9 @@ pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
     if short_path_n(&x, &mut sin, &mut cos) != 0 {
-        slow_lanes_n(&x, &mut sin, &mut cos);
+        for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
+            (*s, *c) = sin_cos(x);
+        }
     }
     (sin, cos)
 }
@@ -136,9 +138,12 @@ pub fn short_path_n<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut 
 }
 
 /// After [`short_path_n`] reported a slow lane: the slow path for the lanes
-/// that need it, the others kept. A joint held at a multiple of pi/2 (at
-/// pi, say) needs it on every call; recomputing only its own lane, not
-/// every lane of every angle, keeps that call about as fast as any other.
+/// that need it, the others kept. SIMD lanes ([`crate::lanes`]) call it for
+/// the angles that have such a lane: a joint held at a multiple of pi/2 (at
+/// pi, say) needs it on every pass, and recomputing only its own lane, not
+/// every lane of every angle, keeps that pass about as fast as any other.
+/// ([`sin_cos_n`], on one state's angles, calls [`sin_cos`] for each
+/// instead: the same results, and the single-state code stays as it was.)
 #[inline(always)]
 pub fn slow_lanes_n<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut [f64; N]) {
     for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
