@@ -11,7 +11,9 @@
 //!
 //! Each benchmark is `ROBOT/FUNCTION/VARIANT`, one pass over the whole pool.
 //! `generated F32x8, states packed beforehand` runs the inverse dynamics on
-//! states packed outside the timing: the lanes' arithmetic alone.
+//! states packed outside the timing: the lanes' arithmetic alone. The two
+//! `a joint held at pi` variants hold the middle joint at 180 degrees in
+//! every state, where the `f64` `sin_cos` of that angle takes its slow path.
 //! `sin_cos_4` and `sin_cos_5` time `sin_cos_n` of that many joint angles
 //! alone: the floor under a batched pass of a function that takes them.
 //! After the run a table gives ns per state (median of 60 passes) and each
@@ -84,6 +86,27 @@ where
                 Box::new(move || {
                     Batch::<F64x4>::inverse_dynamics(generated, &q, &qd, &qdd, &mut tau).ok();
                     black_box(&tau);
+                })
+            }),
+            // A joint held at pi (a middle one, 180 degrees) in every
+            // state: the `f64` `sin_cos` of that angle takes its slow path
+            // (cancellation near a multiple of pi/2) on every call.
+            ("generated f64, a joint held at pi, one state per call", {
+                let held = held_at_pi(&q);
+                let mut out = vec![SVector::<f64, N>::zeros(); POOL];
+                Box::new(move || {
+                    for ((q, s), out) in held.iter().zip(pool).zip(out.iter_mut()) {
+                        *out = generated.inverse_dynamics(q, &s.qd, &s.qdd);
+                    }
+                    black_box(&out);
+                })
+            }),
+            ("generated F64x4, a joint held at pi", {
+                let (q, qd, qdd) = (held_at_pi(&q), qd.clone(), qdd.clone());
+                let mut out = vec![SVector::<f64, N>::zeros(); POOL];
+                Box::new(move || {
+                    Batch::<F64x4>::inverse_dynamics(generated, &q, &qd, &qdd, &mut out).ok();
+                    black_box(&out);
                 })
             }),
             ("generated F32x8, states packed beforehand", {
@@ -242,6 +265,17 @@ fn sin_cos_variants<'a, const N: usize, const A: usize>(
             })
         }),
     ]
+}
+
+/// `q` with its middle joint at pi in every state.
+fn held_at_pi<const N: usize>(q: &[SVector<f64, N>]) -> Vec<SVector<f64, N>> {
+    q.iter()
+        .map(|q| {
+            let mut q = *q;
+            q[N / 2] = std::f64::consts::PI;
+            q
+        })
+        .collect()
 }
 
 /// Alternating passes of every variant: per variant, the median ns per
