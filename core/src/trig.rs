@@ -122,10 +122,11 @@ pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
 
 /// The short path of [`sin_cos_n`] alone, every lane without a branch:
 /// writes `sin` and `cos` and returns `slow`; they are [`sin_cos`]'s
-/// results in every lane when `slow` is 0 (when it is not, some lane needs
-/// the slow path and the results are not to be used). SIMD lanes
-/// ([`crate::lanes`]) run it on every angle first and take the slow path
-/// once, if any lane of any angle needs it.
+/// results in every lane when `slow` is 0. When it is not, some lane needs
+/// the slow path: its results are not to be used, and every other lane's
+/// are [`sin_cos`]'s ([`slow_lanes_n`] mends the first kind and keeps the
+/// second). SIMD lanes ([`crate::lanes`]) run it on every angle first, then
+/// [`slow_lanes_n`] on the angles that reported a slow lane.
 #[inline(always)]
 pub fn short_path_n<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut [f64; N]) -> u64 {
     let mut slow = 0u64;
