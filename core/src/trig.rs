@@ -66,19 +66,9 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if !(x.abs() <= FAST_BOUND) {
         return sin_cos_slow(x);
     }
-    let (k, quadrant) = nearest_quadrant(x);
-    // fdlibm's first round: x - k PIO2_1 is exact (Sterbenz: the two are
-    // within a factor of 2 of each other, or k = 0), and k (pi/2 - PIO2_1)
-    // is good to about 2^-86 |k|; hi + lo is r to within that.
-    let t = x - k * PIO2_1;
-    let w = k * PIO2_1T;
-    let hi = t - w;
-    let lo = (t - hi) - w;
-    // Unless r is so small that the 2^-86 |k| error matters (x within 2^-12
-    // of a non-zero multiple of pi/2, a few arguments in 10^4): then the
-    // exact reduction, out of line.
-    // (`min(|k|, 1)` is 0 for k = 0, where r = x is exact: one test, one branch.)
-    if hi.abs() < CANCELLATION * k.abs().min(1.0) {
+    // (Within the bound, `short_reduction`'s own range test is false.)
+    let (hi, lo, quadrant, needs_slow_path) = short_reduction(x);
+    if needs_slow_path {
         return sin_cos_slow(x);
     }
     finish(hi, lo, quadrant)
@@ -160,12 +150,19 @@ pub fn slow_lanes_n<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut 
 #[inline(always)]
 fn short_reduction(x: f64) -> (f64, f64, u64, bool) {
     let (k, quadrant) = nearest_quadrant(x);
+    // fdlibm's first round: x - k PIO2_1 is exact (Sterbenz: the two are
+    // within a factor of 2 of each other, or k = 0), and k (pi/2 - PIO2_1)
+    // is good to about 2^-86 |k|; hi + lo is r to within that.
     let t = x - k * PIO2_1;
     let w = k * PIO2_1T;
     let hi = t - w;
     let lo = (t - hi) - w;
     #[allow(clippy::neg_cmp_op_on_partial_ord)]
     let far = !(x.abs() <= FAST_BOUND);
+    // Unless r is so small that the 2^-86 |k| error matters (x within 2^-12
+    // of a non-zero multiple of pi/2, a few arguments in 10^4): then the
+    // exact reduction, out of line. (`min(|k|, 1)` is 0 for k = 0, where
+    // r = x is exact: one test.)
     let cancels = hi.abs() < CANCELLATION * k.abs().min(1.0);
     (hi, lo, quadrant, far | cancels)
 }

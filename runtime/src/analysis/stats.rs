@@ -292,8 +292,7 @@ impl<const N: usize> PathStatistics<N> {
         // runs for every sample of every load, and each loop runs on SIMD
         // lanes.
         let (q, qd, qdd, tau) = (q.as_slice(), qd.as_slice(), qdd.as_slice(), tau.as_slice());
-        let finite = t.is_finite() & all_finite(q) & all_finite(qd) & all_finite(qdd);
-        if !(finite & all_finite(tau)) {
+        if !(t.is_finite() & all_finite(q) & all_finite(qd) & all_finite(qdd) & all_finite(tau)) {
             return Err(SampleError::NonFinite { t });
         }
         if self.samples > 0 && t < self.last_time {
