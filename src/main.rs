@@ -21,6 +21,7 @@ mod commands;
 mod simulate;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::io::{ErrorKind, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -190,13 +191,24 @@ fn main() -> ExitCode {
         },
     };
     match result {
-        Ok(text) => {
-            print!("{text}");
-            ExitCode::SUCCESS
-        }
+        Ok(text) => match std::io::stdout().lock().write_all(text.as_bytes()) {
+            // The reader stopped early (`robodyn generate ... | head`): what
+            // it read is what it asked for.
+            Err(e) if e.kind() != ErrorKind::BrokenPipe => {
+                report(&format!("cannot write the output: {e}"));
+                ExitCode::FAILURE
+            }
+            _ => ExitCode::SUCCESS,
+        },
         Err(message) => {
-            eprintln!("error: {message}");
+            report(&message);
             ExitCode::FAILURE
         }
     }
+}
+
+/// `error: MESSAGE` on stderr; if stderr itself cannot be written there is
+/// nowhere left to say so, and the exit code still tells.
+fn report(message: &str) {
+    let _ = writeln!(std::io::stderr().lock(), "error: {message}");
 }

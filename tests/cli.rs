@@ -281,3 +281,97 @@ fn eval_names_a_singular_mass_matrix() {
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("\"forward_dynamics\"") && !out.contains("null"), "{out}");
 }
+
+#[test]
+fn output_that_cannot_be_written_is_an_error_not_a_panic() {
+    use std::io::Read;
+    use std::process::Stdio;
+    // A reader that stops after the first bytes (`robodyn generate ... | head -c 1`):
+    // the rest of the output meets a closed pipe.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_robodyn"))
+        .args(["generate", "robots/chain12.yaml"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("runs");
+    let mut first = [0u8; 1];
+    child.stdout.take().expect("stdout").read_exact(&mut first).expect("some output");
+    let output = child.wait_with_output().expect("exits");
+    let err = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(0), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    // A full disk: the error says so, and the exit code is 1.
+    let full = std::fs::File::create("/dev/full").expect("/dev/full (Linux)");
+    let output = Command::new(env!("CARGO_BIN_EXE_robodyn"))
+        .args(["check", "robots/puma560.yaml"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(full)
+        .output()
+        .expect("runs");
+    let err = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{err}");
+    assert!(err.contains("error: cannot write the output"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn generate_refuses_a_robot_whose_mass_matrix_is_singular() {
+    // A zero-mass joint: no finite forward dynamics or M⁻¹ to write (their
+    // constants would be NaN and inf, which are no Rust literals).
+    let (code, out, err) = robodyn(&["generate", "tests/ui/massless_joint.yaml"]);
+    assert_eq!(code, 1, "{out}");
+    assert!(out.is_empty());
+    assert!(err.contains("tests/ui/massless_joint.yaml: cannot generate `"), "{err}");
+    assert!(err.contains("joint 2 (joint2) moves no mass and no motor inertia"), "{err}");
+    // The same file with a mass on the second link generates.
+    let massive = std::fs::read_to_string("tests/ui/massless_joint.yaml")
+        .expect("tests/ui/massless_joint.yaml")
+        .replace("{mass: 0.0}", "{mass: 0.5, com: [0.1, 0, 0]}");
+    let path = temp_file("massive_joint.yaml", &massive);
+    let (code, out, err) = robodyn(&["generate", path.to_str().expect("utf-8")]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!out.contains("NaN") && !out.contains("inf"), "{out}");
+}
+
+#[test]
+fn generated_types_do_not_collide_with_the_number_type_or_a_keyword() {
+    let one_joint = |name: &str| {
+        format!("name: {name}\njoints:\n  - {{a: 0.1, link: {{mass: 1, com: [0.05, 0, 0]}}}}\n")
+    };
+    for (name, type_name) in [("s", "SRobot"), ("self", "SelfRobot")] {
+        let path = temp_file(&format!("{name}.yaml"), &one_joint(name));
+        let (code, out, err) = robodyn(&["generate", path.to_str().expect("utf-8")]);
+        assert_eq!(code, 0, "{name}: {err}");
+        assert!(out.contains(&format!("pub struct {type_name};")), "{name}: {out}");
+        assert!(out.contains(&format!("::robodyn::Dynamics<1, S> for {type_name} {{")), "{out}");
+    }
+}
+
+#[test]
+fn eval_refuses_repeated_keys_and_results_that_are_not_finite() {
+    let eval = |name: &str, states: &str| {
+        let path = temp_file(name, states);
+        robodyn(&["eval", "robots/planar2.yaml", "--states", path.to_str().expect("utf-8")])
+    };
+    let zero = r#""q": [0, 0], "qd": [0, 0], "qdd": [0, 0]"#;
+    // serde_json alone keeps the last of two `states`: no state at all.
+    let (code, _, err) =
+        eval("twice.json", &format!(r#"{{"states": [{{{zero}}}], "states": []}}"#));
+    assert_eq!(code, 1);
+    assert!(err.contains("twice.json:1:") && err.contains("duplicate key `states`"), "{err}");
+    // Finite inputs whose results overflow: an error, not `null`.
+    let (code, out, err) =
+        eval("huge.json", r#"{"states": [{"q": [0, 0], "qd": [1e200, 1e200], "qdd": [0, 0]}]}"#);
+    assert_eq!(code, 1, "{out}");
+    assert!(out.is_empty());
+    assert!(
+        err.contains("huge.json: states[0]: ") && err.contains("is not a finite number"),
+        "{err}"
+    );
+    // The file is named in the errors of a state too.
+    let (code, _, err) =
+        eval("short.json", r#"{"states": [{"q": [0], "qd": [0, 0], "qdd": [0, 0]}]}"#);
+    assert_eq!(code, 1);
+    assert!(err.contains("short.json: states[0].q has 1 entries, the robot has 2 joints"), "{err}");
+}

@@ -1,5 +1,7 @@
 //! Compile errors of `#[robot_dynamics]` (trybuild): each one is spanned on
-//! the path literal and carries the loader's `file:line:col: message`.
+//! the path literal and carries the loader's `file:line:col: message` (or,
+//! for a robot with no forward dynamics, the file and the joint), except a
+//! struct the generated impls cannot name (`S`), spanned on its name.
 //!
 //! trybuild compiles each case in a project of its own,
 //! `<target>/tests/trybuild/robodyn-cli/`, which is that build's
@@ -48,7 +50,7 @@ fn macro_errors_point_at_the_path_and_the_file_position() {
             copied += 1;
         }
     }
-    assert_eq!(copied, 3, "the robot files of tests/ui/");
+    assert_eq!(copied, 4, "the robot files of tests/ui/");
     let cases = trybuild::TestCases::new();
     cases.compile_fail("tests/ui/*.rs");
 }

@@ -18,7 +18,8 @@ fn main() {
         // Named as the repository names it, in the doc comments.
         let source = format!("robots/{name}.yaml");
         let robot = robodyn_codegen::load(&path, &source).unwrap_or_else(|e| panic!("{e}"));
-        let generated = robodyn_codegen::GeneratedRobot::new(&robot, &source);
+        let generated = robodyn_codegen::GeneratedRobot::new(&robot, &source)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
         let type_name = robodyn_codegen::type_name(&robot.name);
         let alternatives = robodyn_codegen::alternatives_impl(
             &robot,

@@ -31,7 +31,7 @@ impl Trait {
     /// if it has one: its functions are emitted once, generic over it.
     pub fn scalar(self) -> Option<&'static str> {
         match self {
-            Trait::Dynamics => Some("S"),
+            Trait::Dynamics => Some(crate::SCALAR_PARAMETER),
             Trait::ToolKinematics => None,
         }
     }

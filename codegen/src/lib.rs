@@ -63,6 +63,20 @@ pub const DEFAULT_RUNTIME_PATH: &str = "::robodyn";
 pub enum GenerateError {
     /// the robot file could not be read or is invalid
     Load(LoadError),
+    /// a generated function would need a constant that is not a finite
+    /// number: forward dynamics and `M⁻¹` of a singular mass matrix (a
+    /// joint that moves no mass and no motor inertia), or values too large
+    /// for `f64`
+    NotFinite {
+        /// the robot's name
+        robot: String,
+        /// its file, as named by the caller
+        source: String,
+        /// the function: `forward_dynamics`, `mass_matrix_inverse`, ...
+        function: &'static str,
+        /// the joint (1-based) and its name, when `M(q = 0)` is singular there
+        singular_joint: Option<(usize, String)>,
+    },
     /// the generated text did not parse as Rust (a bug in the generator)
     Internal(String),
 }
@@ -71,6 +85,22 @@ impl std::fmt::Display for GenerateError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             GenerateError::Load(e) => write!(f, "{e}"),
+            GenerateError::NotFinite { robot, source, function, singular_joint } => {
+                write!(f, "{source}: cannot generate `{function}` of `{robot}`: ")?;
+                match singular_joint {
+                    Some((joint, name)) => write!(
+                        f,
+                        "its mass matrix is singular (at q = 0 joint {joint} ({name}) moves no \
+                         mass and no motor inertia), so forward dynamics and M⁻¹ do not exist; \
+                         give that joint's link a mass or its motor an inertia"
+                    ),
+                    None => write!(
+                        f,
+                        "one of its constants is not a finite number (values in the robot \
+                         file too large for f64)"
+                    ),
+                }
+            }
             GenerateError::Internal(e) => write!(f, "robodyn-codegen produced invalid Rust: {e}"),
         }
     }
@@ -114,15 +144,21 @@ pub struct GeneratedRobot {
 
 impl GeneratedRobot {
     /// Generates the functions of [`functions::FUNCTIONS`] for `robot`,
-    /// whose file is `source`, naming the runtime crate `::robodyn`.
-    pub fn new(robot: &Robot, source: &str) -> Self {
+    /// whose file is `source`, naming the runtime crate `::robodyn`; an
+    /// error when one of them would need a constant that is not a finite
+    /// number ([`GenerateError::NotFinite`]).
+    pub fn new(robot: &Robot, source: &str) -> Result<Self, GenerateError> {
         Self::with_runtime_path(robot, source, DEFAULT_RUNTIME_PATH)
     }
 
     /// [`new`](Self::new) for code that names the `robodyn` crate
     /// `runtime_path` (a Rust path: `::my_robodyn` when the dependency is
     /// renamed, `crate::reexported` for a re-export).
-    pub fn with_runtime_path(robot: &Robot, source: &str, runtime_path: &str) -> Self {
+    pub fn with_runtime_path(
+        robot: &Robot,
+        source: &str,
+        runtime_path: &str,
+    ) -> Result<Self, GenerateError> {
         let chain = BodyChain::from_robot(robot);
         let context =
             Context { robot: &robot.name, source, dof: chain.bodies.len(), runtime: runtime_path };
@@ -130,16 +166,27 @@ impl GeneratedRobot {
             .iter()
             .map(|spec| {
                 let traced = trace_function(&chain, spec.traced);
-                emit_function(spec, &traced, &context)
+                if has_non_finite_constant(&traced) {
+                    let singular_joint = robodyn_core::DynamicNewtonEuler::new(robot)
+                        .singular_joint()
+                        .map(|j| (j + 1, robot.joint_names.get(j).cloned().unwrap_or_default()));
+                    return Err(GenerateError::NotFinite {
+                        robot: robot.name.clone(),
+                        source: source.to_string(),
+                        function: spec.name,
+                        singular_joint,
+                    });
+                }
+                Ok(emit_function(spec, &traced, &context))
             })
-            .collect();
-        GeneratedRobot {
+            .collect::<Result<_, _>>()?;
+        Ok(GeneratedRobot {
             robot: robot.name.clone(),
             dof: context.dof,
             source: source.to_string(),
             runtime_path: runtime_path.to_string(),
             functions,
-        }
+        })
     }
 
     /// The traits the functions implement, each once, in table order.
@@ -244,6 +291,16 @@ impl Context<'_> {
     fn matrix_type(&self, entry: &str, rows: usize, columns: usize) -> String {
         format!("{}::__private::SMatrix<{entry}, {rows}, {columns}>", self.runtime)
     }
+}
+
+/// Whether an output of `traced` needs a constant that is not a finite
+/// number (which has no Rust literal, and would make every result NaN).
+fn has_non_finite_constant(traced: &Traced) -> bool {
+    let usage = usage::Usage::of(&traced.graph, &traced.outputs);
+    traced.graph.nodes().iter().zip(&usage.reachable).any(|(node, &reachable)| {
+        reachable
+            && matches!(node, expr::Node::Constant(bits) if !f64::from_bits(*bits).is_finite())
+    })
 }
 
 /// The `fn` item of one row of the table, from its trace.
@@ -462,8 +519,24 @@ pub fn alternatives_impl(robot: &Robot, source: &str, trait_path: &str, type_nam
     code
 }
 
-/// `puma560` -> `Puma560`, `seed_arm` -> `SeedArm`.
+/// `puma560` -> `Puma560`, `seed_arm` -> `SeedArm`; `s` -> `SRobot` and
+/// `self` -> `SelfRobot`, since `S` is the generated impls' number type
+/// parameter ([`SCALAR_PARAMETER`]) and `Self` a keyword.
 pub fn type_name(robot: &str) -> String {
+    let name = camel_case(robot);
+    if name == SCALAR_PARAMETER || name == "Self" {
+        name + "Robot"
+    } else {
+        name
+    }
+}
+
+/// The name of the number type parameter of the generated impls
+/// (`impl<S: Real> Dynamics<N, S> for ...`): no robot type may be named so.
+pub const SCALAR_PARAMETER: &str = "S";
+
+/// `seed_arm` -> `SeedArm`.
+fn camel_case(robot: &str) -> String {
     robot
         .split('_')
         .filter(|part| !part.is_empty())
@@ -536,7 +609,7 @@ pub fn generate_with(
     let path = path.as_ref();
     let name = path.display().to_string();
     let robot = load_with(path, &name, options)?;
-    GeneratedRobot::new(&robot, &name).file()
+    GeneratedRobot::new(&robot, &name)?.file()
 }
 
 #[cfg(test)]

@@ -66,7 +66,7 @@ fn written_operations(code: &str) -> (usize, usize, usize, usize) {
 #[test]
 fn counts_are_the_operations_written() {
     for (file, robot) in robots() {
-        let generated = GeneratedRobot::new(&robot, &file);
+        let generated = GeneratedRobot::new(&robot, &file).expect("generates");
         assert_eq!(
             generated.functions.len(),
             robodyn_codegen::functions::FUNCTIONS.len(),
@@ -89,7 +89,7 @@ fn counts_are_the_operations_written() {
 
 #[test]
 fn friction_costs_what_its_terms_need() {
-    let generated = GeneratedRobot::new(&frictions(), "frictions.yaml");
+    let generated = GeneratedRobot::new(&frictions(), "frictions.yaml").expect("generates");
     let friction = generated.functions.iter().find(|f| f.name == "friction").expect("friction");
     // viscous * qd: 1 product; coulomb * sign(qd): 1 product and the sign's
     // subtraction; both: 2 products, the sign and their sum.
@@ -101,7 +101,8 @@ fn generated_code_names_the_given_runtime_path() {
     let robot =
         Robot::from_yaml_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/puma560.yaml"))
             .expect("puma560 loads");
-    let generated = GeneratedRobot::with_runtime_path(&robot, "puma560.yaml", "::my_robodyn");
+    let generated = GeneratedRobot::with_runtime_path(&robot, "puma560.yaml", "::my_robodyn")
+        .expect("generates");
     let code = generated.impl_items("Puma560");
     assert!(!code.contains("::robodyn"), "the default path is still named");
     assert!(code.contains("impl<S: ::my_robodyn::Real> ::my_robodyn::Dynamics<6, S> for Puma560 {"));

@@ -6,7 +6,7 @@ use robodyn_testkit::{robot, robot_path};
 #[test]
 fn planar2_generated_code() {
     let code = robodyn_codegen::GeneratedRobot::new(&robot("planar2"), "robots/planar2.yaml")
-        .file()
+        .and_then(|generated| generated.file())
         .expect("formats");
     insta::assert_snapshot!(code);
 }

@@ -355,4 +355,21 @@ impl DynamicNewtonEuler {
         gravity::gravity_torques(&self.chain.bodies, q, self.chain.gravity, &mut work, &mut tau);
         Ok(tau)
     }
+
+    /// The joint (0-based) at which `M(q = 0)` is singular, if it is: the
+    /// first pivot of its factorisation ([`crate::ldlt`], from the last
+    /// joint to the first) that is not positive relative to `M`'s largest
+    /// diagonal entry, a joint that moves no mass and no motor inertia
+    /// there. Forward dynamics and `M⁻¹` do not exist for such a robot.
+    pub fn singular_joint(&self) -> Option<usize> {
+        let n = self.dof();
+        let mut mass = self.mass_matrix(&alloc::vec![0.0; n]).ok()?;
+        let scale =
+            (0..n).filter_map(|i| mass.get(i * n + i)).fold(0.0_f64, |a, &b| a.max(b.abs()));
+        crate::ldlt::factor(&mut mass, n, &mut alloc::vec![0.0; n]);
+        // (The pivots after it are not numbers.)
+        (0..n)
+            .rev()
+            .find(|&j| mass.get(j * n + j).is_none_or(|&d| d.is_nan() || d <= 1e-12 * scale))
+    }
 }

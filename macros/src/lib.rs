@@ -60,6 +60,15 @@ pub fn robot_dynamics(args: TokenStream, item: TokenStream) -> TokenStream {
         return quote_spanned!(span=> ::core::compile_error!("#[robot_dynamics] goes on a struct"); #item)
             .into();
     }
+    if item.ident == robodyn_codegen::SCALAR_PARAMETER {
+        let span = item.ident.span();
+        let message = format!(
+            "#[robot_dynamics]: a robot struct cannot be named `{0}`, the generated impls' \
+             number type parameter (`impl<{0}: Real> Dynamics<N, {0}>`); rename it",
+            robodyn_codegen::SCALAR_PARAMETER
+        );
+        return quote_spanned!(span=> ::core::compile_error!(#message); #item).into();
+    }
     let Arguments { path: path_literal, runtime_path, urdf } = match syn::parse::<Arguments>(args) {
         Ok(arguments) => arguments,
         Err(error) => {
@@ -173,7 +182,8 @@ fn expand(
     let path = resolve(&written);
     let robot = robodyn_codegen::load_with(&path, &written, urdf).map_err(|e| e.to_string())?;
     let generated =
-        robodyn_codegen::GeneratedRobot::with_runtime_path(&robot, &written, runtime_path);
+        robodyn_codegen::GeneratedRobot::with_runtime_path(&robot, &written, runtime_path)
+            .map_err(|e| e.to_string())?;
     let type_name = item.ident.to_string();
     let impls = proc_macro2::TokenStream::from_str(&generated.impl_items(&type_name))
         .map_err(|e| format!("robodyn-codegen produced invalid Rust: {e}"))?;

@@ -1,5 +1,6 @@
 //! One function per subcommand; each returns what to print or the error line.
 
+mod strict_json;
 mod urdf;
 
 pub use urdf::convert_to_urdf;
@@ -75,28 +76,39 @@ pub fn check(path: &Path, options: &UrdfOptions) -> Result<String, String> {
     Ok(out)
 }
 
-/// Whether `M(q)` is singular at `q = 0`, and from which joint: the first
-/// pivot of its factorisation ([`robodyn::ldlt`], from the last joint to
-/// the first) that is not positive (relative to `M`'s largest diagonal
-/// entry), i.e. a joint that moves no mass and no motor inertia there. The
-/// pivots after it are not numbers. Forward dynamics and `M⁻¹` do not
-/// exist for it.
+/// Why `M(q)` is singular at `q = 0`, if it is
+/// ([`DynamicNewtonEuler::singular_joint`]): forward dynamics and `M⁻¹` do
+/// not exist for it.
 pub fn singular_mass_matrix(robot: &Robot) -> Option<String> {
-    let solver = DynamicNewtonEuler::new(robot);
-    let n = solver.dof();
-    let mut mass = solver.mass_matrix(&vec![0.0; n]).ok()?;
-    let scale = (0..n).filter_map(|i| mass.get(i * n + i)).fold(0.0_f64, |a, &b| a.max(b.abs()));
-    robodyn::ldlt::factor(&mut mass, n, &mut vec![0.0; n]);
-    let joint = (0..n)
-        .rev()
-        .find(|&j| mass.get(j * n + j).is_none_or(|&d| d.is_nan() || d <= 1e-12 * scale))?;
+    let joint = DynamicNewtonEuler::new(robot).singular_joint()?;
     let name = robot.joint_names.get(joint).map_or("", String::as_str);
     Some(format!(
         "the mass matrix is singular at q = 0: joint {} ({name}) moves no mass and no motor \
          inertia there, so forward dynamics and M⁻¹ do not exist (`eval` refuses them, \
-         `simulate` stops)",
+         `generate` and `#[robot_dynamics]` refuse the robot, `simulate` stops)",
         joint + 1
     ))
+}
+
+/// Where in `value` the first `null` is (`tau[1]`, `M[0][2]`), if any.
+fn first_null(value: &Value) -> Option<String> {
+    match value {
+        Value::Null => Some(String::new()),
+        Value::Array(items) => items
+            .iter()
+            .enumerate()
+            .find_map(|(i, item)| first_null(item).map(|rest| format!("[{i}]{rest}"))),
+        Value::Object(fields) => fields.iter().find_map(|(key, item)| {
+            first_null(item).map(|rest| {
+                if rest.is_empty() || rest.starts_with('[') {
+                    format!("{key}{rest}")
+                } else {
+                    format!("{key}.{rest}")
+                }
+            })
+        }),
+        _ => None,
+    }
 }
 
 fn read_vector(state: &Value, key: &str, index: usize, dof: usize) -> Result<Vec<f64>, String> {
@@ -130,24 +142,26 @@ pub fn eval(
     let robot = load_robot(robot_path, options)?;
     let text = std::fs::read_to_string(states_path)
         .map_err(|e| format!("{}: cannot read file: {e}", states_path.display()))?;
-    let input: Value = serde_json::from_str(&text).map_err(|e| {
+    let input: Value = strict_json::from_str(&text).map_err(|e| {
         format!("{}:{}:{}: invalid JSON: {e}", states_path.display(), e.line(), e.column())
     })?;
     let states = input
         .get("states")
         .and_then(Value::as_array)
         .ok_or_else(|| format!("{}: expected {{\"states\": [...]}}", states_path.display()))?;
+    let file = states_path.display();
     let solver = DynamicNewtonEuler::new(&robot);
     let dof = solver.dof();
     let fixed_size = fixed_size_fields(&robot)?;
     let mut results = Vec::with_capacity(states.len());
     let mismatch = |e: robodyn::DofMismatch| e.to_string();
     for (index, state) in states.iter().enumerate() {
-        let q = read_vector(state, "q", index, dof)?;
-        let qd = read_vector(state, "qd", index, dof)?;
-        let qdd = read_vector(state, "qdd", index, dof)?;
+        let in_file = |e: String| format!("{file}: {e}");
+        let q = read_vector(state, "q", index, dof).map_err(in_file)?;
+        let qd = read_vector(state, "qd", index, dof).map_err(in_file)?;
+        let qdd = read_vector(state, "qdd", index, dof).map_err(in_file)?;
         let applied_tau = match state.get("applied_tau") {
-            Some(_) => Some(read_vector(state, "applied_tau", index, dof)?),
+            Some(_) => Some(read_vector(state, "applied_tau", index, dof).map_err(in_file)?),
             None => None,
         };
         let mass = solver.mass_matrix(&q).map_err(mismatch)?;
@@ -170,6 +184,14 @@ pub fn eval(
                 fixed_size(&joints)
                     .map_err(|e| format!("{}: states[{index}]: {e}", states_path.display()))?,
             );
+        }
+        // `json!` writes a NaN or an infinity as `null`: finite inputs whose
+        // results overflow `f64` (velocities of 1e200, say).
+        if let Some(field) = first_null(&result) {
+            return Err(format!(
+                "{file}: states[{index}]: {field} is not a finite number (the state's values \
+                 are too large for f64)"
+            ));
         }
         results.push(result);
     }
@@ -297,7 +319,8 @@ pub fn generate(
 ) -> Result<String, String> {
     let written = robot_path.display().to_string();
     let robot = load_robot(robot_path, options)?;
-    let generated = robodyn_codegen::GeneratedRobot::new(&robot, &written);
+    let generated =
+        robodyn_codegen::GeneratedRobot::new(&robot, &written).map_err(|e| e.to_string())?;
     let text = if stats {
         let alternatives = robodyn_codegen::alternatives(&robot, &written);
         if json {

@@ -35,7 +35,7 @@ fn main() {
         let robot = robodyn::Robot::from_yaml_str(&yaml, &file_name)
             .unwrap_or_else(|e| fail(format!("random robot rejected: {e}")));
         let code = robodyn_codegen::GeneratedRobot::new(&robot, &file_name)
-            .file()
+            .and_then(|generated| generated.file())
             .unwrap_or_else(|e| fail(e.to_string()));
         let _ = writeln!(module, "pub mod {name} {{\n{code}\n}}");
     }
