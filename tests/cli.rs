@@ -375,3 +375,47 @@ fn eval_refuses_repeated_keys_and_results_that_are_not_finite() {
     assert_eq!(code, 1);
     assert!(err.contains("short.json: states[0].q has 1 entries, the robot has 2 joints"), "{err}");
 }
+
+#[test]
+fn robots_beyond_the_joint_limits_are_refused_at_once() {
+    use robodyn::model::MAX_JOINTS;
+    use robodyn_codegen::MAX_GENERATED_JOINTS;
+    let chain = |joints: usize| {
+        let joint = "  - {a: 0.1, link: {mass: 1, com: [0.05, 0, 0]}}\n";
+        format!("name: long\njoints:\n{}", joint.repeat(joints))
+    };
+    // Code generation stops before tracing (which grows as N³).
+    let path = temp_file("long_generated.yaml", &chain(MAX_GENERATED_JOINTS + 1));
+    let (code, out, err) = robodyn(&["generate", path.to_str().expect("utf-8")]);
+    assert_eq!(code, 1);
+    assert!(out.is_empty());
+    let expected =
+        format!("has {} joints; robodyn generates code for at most", MAX_GENERATED_JOINTS + 1);
+    assert!(err.contains(&expected), "{err}");
+    // ... while the generic solver takes it.
+    let (code, _, err) = robodyn(&["check", path.to_str().expect("utf-8")]);
+    assert_eq!(code, 0, "{err}");
+    // Loading stops beyond MAX_JOINTS, at the `joints` key, in YAML and URDF.
+    let path = temp_file("too_long.yaml", &chain(MAX_JOINTS + 1));
+    let (code, _, err) = robodyn(&["check", path.to_str().expect("utf-8")]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains(&format!("too_long.yaml:3:3: joints lists {} joints", MAX_JOINTS + 1)),
+        "{err}"
+    );
+    let mut urdf = String::from("<robot name=\"long\">\n<link name=\"l0\"/>\n");
+    for i in 1..=MAX_JOINTS + 1 {
+        urdf += &format!(
+            "<link name=\"l{i}\"><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" iyy=\"0.01\" \
+             izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n\
+             <joint name=\"j{i}\" type=\"revolute\"><parent link=\"l{}\"/><child link=\"l{i}\"/>\
+             <origin xyz=\"0.1 0 0\"/><axis xyz=\"0 0 1\"/></joint>\n",
+            i - 1
+        );
+    }
+    urdf += "</robot>\n";
+    let path = temp_file("too_long.urdf", &urdf);
+    let (code, _, err) = robodyn(&["check", path.to_str().expect("utf-8")]);
+    assert_eq!(code, 1);
+    assert!(err.contains(&format!("has {} movable joints, more than", MAX_JOINTS + 1)), "{err}");
+}

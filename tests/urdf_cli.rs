@@ -78,7 +78,12 @@ fn urdf_options_are_refused_with_a_yaml_file() {
     assert!(err.contains("apply to URDF files only"), "{err}");
     let (code, _, err) = robodyn(&["check", "robots/ur5.sdf"]);
     assert_eq!(code, 1);
-    assert!(err.contains("unknown robot file extension `.sdf`"), "{err}");
+    assert!(
+        err.contains(
+            "unknown robot file extension `.sdf`: expected .yaml, .yml (robodyn's format) or .urdf"
+        ),
+        "{err}"
+    );
 }
 
 #[test]

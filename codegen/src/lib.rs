@@ -77,9 +77,24 @@ pub enum GenerateError {
         /// the joint (1-based) and its name, when `M(q = 0)` is singular there
         singular_joint: Option<(usize, String)>,
     },
+    /// more joints than [`MAX_GENERATED_JOINTS`]
+    TooManyJoints {
+        /// the robot's name
+        robot: String,
+        /// its file, as named by the caller
+        source: String,
+        /// its joints
+        joints: usize,
+    },
     /// the generated text did not parse as Rust (a bug in the generator)
     Internal(String),
 }
+
+/// The most joints code is generated for. The generated derivatives grow as
+/// N³ (3.5 MB of Rust at 32 joints, 17 MB and 10 s at 64, out of memory
+/// beyond 100); the generic solver ([`robodyn_core::NewtonEuler`]) takes
+/// any number.
+pub const MAX_GENERATED_JOINTS: usize = 32;
 
 impl std::fmt::Display for GenerateError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -101,6 +116,12 @@ impl std::fmt::Display for GenerateError {
                     ),
                 }
             }
+            GenerateError::TooManyJoints { robot, source, joints } => write!(
+                f,
+                "{source}: `{robot}` has {joints} joints; robodyn generates code for at most \
+                 {MAX_GENERATED_JOINTS} (the generated derivatives grow as N³): use the generic \
+                 solver, `robodyn::NewtonEuler`, for longer chains"
+            ),
             GenerateError::Internal(e) => write!(f, "robodyn-codegen produced invalid Rust: {e}"),
         }
     }
@@ -160,6 +181,13 @@ impl GeneratedRobot {
         runtime_path: &str,
     ) -> Result<Self, GenerateError> {
         let chain = BodyChain::from_robot(robot);
+        if chain.bodies.len() > MAX_GENERATED_JOINTS {
+            return Err(GenerateError::TooManyJoints {
+                robot: robot.name.clone(),
+                source: source.to_string(),
+                joints: chain.bodies.len(),
+            });
+        }
         let context =
             Context { robot: &robot.name, source, dof: chain.bodies.len(), runtime: runtime_path };
         let functions = FUNCTIONS

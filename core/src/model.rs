@@ -240,6 +240,12 @@ pub struct Robot {
 /// Standard gravity, the file format's default: `[0, 0, -9.80665]` m/s².
 pub const STANDARD_GRAVITY: [f64; 3] = [0.0, 0.0, -9.80665];
 
+/// The most joints a robot may have (a YAML file's `joints`, a URDF's
+/// movable joints on the chain). The mass matrix's factorisation, which
+/// `robodyn check` runs on every robot, costs N³: under a second at 1,000
+/// joints, minutes at 10,000.
+pub const MAX_JOINTS: usize = 1000;
+
 #[cfg(feature = "alloc")]
 impl Robot {
     /// Number of joints.

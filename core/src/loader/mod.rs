@@ -60,7 +60,8 @@
 
 //! # Rejections
 //!
-//! From the format: unknown keys; missing required keys; no joints; a number
+//! From the format: unknown keys; missing required keys; no joints, or more
+//! than [`MAX_JOINTS`](crate::model::MAX_JOINTS); a number
 //! that is not finite (`.nan`, `1e999`, `"1/0"`, overflow); a unit of the wrong
 //! dimension; negative mass; an inertia (a link's or the payload's) that is
 //! not positive semi-definite or breaks a triangle inequality
@@ -232,7 +233,7 @@ impl RobotFormat {
                 &path.display().to_string(),
                 match other {
                     Some(e) => format!(
-                        "unknown robot file extension `.{e}`: expected .yaml, .yml (robodyn's                          format) or .urdf"
+                        "unknown robot file extension `.{e}`: expected .yaml, .yml (robodyn's format) or .urdf"
                     ),
                     None => "a robot file's name ends in .yaml, .yml or .urdf; this one has no extension"
                         .to_owned(),

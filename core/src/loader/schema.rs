@@ -17,7 +17,7 @@ use super::node::{Kind, Node};
 use super::reader::{found, Reader, R};
 use crate::model::{
     Convention, Friction, Inertia, Joint, JointLimits, JointType, Link, Motor, Pose, Robot,
-    STANDARD_GRAVITY,
+    MAX_JOINTS, STANDARD_GRAVITY,
 };
 
 const TOP_KEYS: &[&str] =
@@ -110,8 +110,17 @@ impl Reader<'_> {
             None => Pose::IDENTITY,
         };
 
-        let items =
-            self.non_empty_list(self.required(&f, "joints")?, "joints", "joint", "- a: ...")?;
+        let joints_node = self.required(&f, "joints")?;
+        let items = self.non_empty_list(joints_node, "joints", "joint", "- a: ...")?;
+        if items.len() > MAX_JOINTS {
+            return Err(self.err(
+                joints_node,
+                format!(
+                    "joints lists {} joints, more than the {MAX_JOINTS} robodyn takes",
+                    items.len()
+                ),
+            ));
+        }
         let mut joints = Vec::with_capacity(items.len());
         let mut joint_names: Vec<String> = Vec::with_capacity(items.len());
         let mut name_index: BTreeMap<String, usize> = BTreeMap::new();

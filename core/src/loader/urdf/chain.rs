@@ -4,6 +4,7 @@
 //! [`super`]).
 
 use super::*;
+use crate::model::MAX_JOINTS;
 
 impl<'a> Reader<'a, '_> {
     /// The whole robot: every link and joint read, the tree checked and
@@ -102,6 +103,18 @@ impl<'a> Reader<'a, '_> {
                 links.get(tip).map_or(root, |l| l.node),
                 format!(
                     "no movable joint between the root link {} and the tip {}",
+                    quote(links.get(root_link).map_or("", |l| l.name)),
+                    quote(links.get(tip).map_or("", |l| l.name))
+                ),
+            ));
+        }
+        let movable = on_chain.iter().filter(|&&c| c).count();
+        if movable > MAX_JOINTS {
+            return Err(self.err(
+                links.get(tip).map_or(root, |l| l.node),
+                format!(
+                    "the chain from the root link {} to the tip {} has {movable} movable joints, \
+                     more than the {MAX_JOINTS} robodyn takes",
                     quote(links.get(root_link).map_or("", |l| l.name)),
                     quote(links.get(tip).map_or("", |l| l.name))
                 ),
