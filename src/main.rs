@@ -187,6 +187,12 @@ fn main() -> ExitCode {
                 json,
                 out: out.as_deref(),
             }),
+            // (clap's `requires = "free"` is not enforced beside a scenario.)
+            None if duration.is_some() || step.is_some() || start.is_some() => {
+                Err("--duration, --step and --start apply to `simulate --free ROBOT` only; a \
+                     scenario's simulation takes them from its `simulation` section"
+                    .to_string())
+            }
             None => simulate::simulate(scenario.as_deref(), json, out.as_deref()),
         },
     };

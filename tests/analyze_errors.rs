@@ -279,3 +279,14 @@ fn a_scenario_file_too_large_names_the_limit() {
         format!("error: {}: the file is too large: more than {limit} bytes", path.display())
     );
 }
+
+#[test]
+fn results_too_large_for_f64_name_the_file_the_quantity_the_joint_and_the_load() {
+    // A finite payload so heavy that the torques overflow.
+    let text = scenario(GOOD)
+        + "loads:\n  - {name: unloaded}\n  - {name: a planet, payload: {mass: 1e306}}\n";
+    let e = error_of("overflow", &text);
+    assert!(e.starts_with(" the "), "{e}");
+    assert!(e.contains("of joint ") && e.contains("under load `a planet` is not finite"), "{e}");
+    assert!(e.contains("too large for f64"), "{e}");
+}

@@ -194,7 +194,7 @@ pub fn run_analysis(
         dispatch::with_path(robot, solver, motion, scenario.profile.spec, AnalyzeJob { ctx })
             .map_err(|e| run_error(scenario, robot, e))?;
     drop(progress);
-    report::check_finite(&results)?;
+    report::check_finite(&results, scenario, robot)?;
     Ok(results)
 }
 

@@ -23,42 +23,55 @@ pub struct Report<'a> {
     pub files: &'a [PathBuf],
 }
 
-fn stat_values(s: &JointStatistics) -> [f64; 9] {
+/// A joint's statistics, each with its name in [`check_finite`]'s errors.
+fn stat_values(s: &JointStatistics) -> [(f64, &'static str); 9] {
     [
-        s.min_position,
-        s.max_position,
-        s.max_velocity,
-        s.max_acceleration,
-        s.max_torque,
-        s.rms_torque,
-        s.peak_power,
-        s.energy,
-        s.net_work,
+        (s.min_position, "lowest position"),
+        (s.max_position, "highest position"),
+        (s.max_velocity, "largest velocity"),
+        (s.max_acceleration, "largest acceleration"),
+        (s.max_torque, "largest torque"),
+        (s.rms_torque, "RMS torque"),
+        (s.peak_power, "peak power"),
+        (s.energy, "energy"),
+        (s.net_work, "net work"),
     ]
 }
 
-/// An error if any result is NaN or infinite (nothing non-finite is printed).
-pub fn check_finite(results: &[LoadResult]) -> Result<(), String> {
+/// An error if any result is NaN or infinite (nothing non-finite is
+/// printed), naming the scenario file, the quantity, the joint and the load.
+pub fn check_finite(
+    results: &[LoadResult],
+    scenario: &Scenario,
+    robot: &Robot,
+) -> Result<(), String> {
+    let load_name = |k: usize| scenario.loads.get(k).map_or("", |l| l.name.as_str());
+    let too_large = "is not finite: the scenario's values are too large for f64";
     for (k, r) in results.iter().enumerate() {
         for (i, s) in r.joints.iter().enumerate() {
-            if stat_values(s).iter().any(|v| !v.is_finite()) {
+            if let Some((_, quantity)) = stat_values(s).into_iter().find(|(v, _)| !v.is_finite()) {
+                let joint = robot.joint_names.get(i).map_or("", String::as_str);
                 return Err(format!(
-                    "the statistics of joint {} under load {} are not finite",
+                    "{}: the {quantity} of joint {} ({joint}) under load `{}` {too_large}",
+                    scenario.file,
                     i + 1,
-                    k + 1
+                    load_name(k)
                 ));
             }
         }
         for v in &r.violations {
             if ![v.value, v.limit, v.time, v.first_time].iter().all(|x| x.is_finite()) {
-                return Err(format!("a limit violation of load {} is not finite", k + 1));
+                return Err(format!(
+                    "{}: a limit violation under load `{}` {too_large}",
+                    scenario.file,
+                    load_name(k)
+                ));
             }
         }
     }
     Ok(())
 }
 
-/// The profile kind as the scenario writes it.
 pub fn kind_name(kind: ProfileKind) -> &'static str {
     match kind {
         ProfileKind::Quintic => "quintic",

@@ -242,7 +242,7 @@ pub fn simulate(scenario: Option<&Path>, json: bool, out: Option<&Path>) -> Resu
             other => analyze::run_error(&scenario, &robot, other),
         })?;
     drop(progress);
-    report::check_tracking_finite(&result)?;
+    report::check_tracking_finite(&result, &scenario.file, &names)?;
 
     let mut files: Vec<PathBuf> = Vec::new();
     if let (Some(dir), Some(rec)) = (out, recorder.as_mut()) {
@@ -395,7 +395,11 @@ pub fn free(args: FreeArgs<'_>) -> Result<String, String> {
     };
     let result = dispatch::with_dynamics(&robot, &solver, job).map_err(|e| match e {
         Failure::Simulation(SimulationError::Diverged(d)) => {
-            format!("the free motion diverged {}", divergence_text(&robot, &d))
+            format!(
+                "{}: the free motion diverged {}",
+                args.robot.display(),
+                divergence_text(&robot, &d)
+            )
         }
         Failure::Simulation(other) => other.to_string(),
         Failure::Message(m) | Failure::AtPath(m) | Failure::Output(m) => m,

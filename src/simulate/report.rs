@@ -24,8 +24,13 @@ fn sci(v: f64) -> String {
     }
 }
 
-/// An error if any tracking result is NaN or infinite.
-pub fn check_tracking_finite(result: &TrackingResult) -> Result<(), String> {
+/// An error if any tracking result is NaN or infinite, naming the scenario
+/// file `file`, the joint and the load (`names`, as the scenario has them).
+pub fn check_tracking_finite(
+    result: &TrackingResult,
+    file: &str,
+    names: &[String],
+) -> Result<(), String> {
     for (k, load) in result.loads.iter().enumerate() {
         for (i, (t, s)) in load.tracking.iter().zip(&load.statistics).enumerate() {
             let values = [
@@ -39,9 +44,10 @@ pub fn check_tracking_finite(result: &TrackingResult) -> Result<(), String> {
             ];
             if values.iter().any(|v| !v.is_finite()) {
                 return Err(format!(
-                    "the simulated statistics of joint {} under load {} are not finite",
+                    "{file}: the simulated statistics of joint {} under load `{}` are not \
+                     finite: the scenario's values are too large for f64",
                     i + 1,
-                    k + 1
+                    names.get(k).map_or("", String::as_str)
                 ));
             }
         }
