@@ -332,6 +332,21 @@ fn generate_refuses_a_robot_whose_mass_matrix_is_singular() {
     let (code, out, err) = robodyn(&["generate", path.to_str().expect("utf-8")]);
     assert_eq!(code, 0, "{err}");
     assert!(!out.contains("NaN") && !out.contains("inf"), "{out}");
+    // A centre of mass so far out that M overflows: no joint is to blame.
+    let path = temp_file(
+        "huge.yaml",
+        "name: huge\njoints:\n  - {a: 0.1, link: {mass: 1, com: [1e160, 0, 0]}}\n",
+    );
+    let (code, out, _) = robodyn(&["check", path.to_str().expect("utf-8")]);
+    assert_eq!(code, 0);
+    assert!(out.contains("the mass matrix at q = 0 is not finite"), "{out}");
+    assert!(!out.contains("moves no mass"), "{out}");
+    let (code, _, err) = robodyn(&["generate", path.to_str().expect("utf-8")]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("huge.yaml: cannot generate `") && err.contains("too large for f64"),
+        "{err}"
+    );
 }
 
 #[test]

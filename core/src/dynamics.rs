@@ -361,9 +361,14 @@ impl DynamicNewtonEuler {
     /// joint to the first) that is not positive relative to `M`'s largest
     /// diagonal entry, a joint that moves no mass and no motor inertia
     /// there. Forward dynamics and `M⁻¹` do not exist for such a robot.
+    /// `None` too when `M(0)` is not finite (values too large for `f64`):
+    /// no joint is to blame then.
     pub fn singular_joint(&self) -> Option<usize> {
         let n = self.dof();
         let mut mass = self.mass_matrix(&alloc::vec![0.0; n]).ok()?;
+        if !mass.iter().all(|m| m.is_finite()) {
+            return None;
+        }
         let scale =
             (0..n).filter_map(|i| mass.get(i * n + i)).fold(0.0_f64, |a, &b| a.max(b.abs()));
         crate::ldlt::factor(&mut mass, n, &mut alloc::vec![0.0; n]);

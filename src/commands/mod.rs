@@ -80,7 +80,15 @@ pub fn check(path: &Path, options: &UrdfOptions) -> Result<String, String> {
 /// ([`DynamicNewtonEuler::singular_joint`]): forward dynamics and `M⁻¹` do
 /// not exist for it.
 pub fn singular_mass_matrix(robot: &Robot) -> Option<String> {
-    let joint = DynamicNewtonEuler::new(robot).singular_joint()?;
+    let solver = DynamicNewtonEuler::new(robot);
+    let mass = solver.mass_matrix(&vec![0.0; solver.dof()]).ok()?;
+    if !mass.iter().all(|m| m.is_finite()) {
+        return Some(
+            "the mass matrix at q = 0 is not finite: the robot's values are too large for f64"
+                .to_string(),
+        );
+    }
+    let joint = solver.singular_joint()?;
     let name = robot.joint_names.get(joint).map_or("", String::as_str);
     Some(format!(
         "the mass matrix is singular at q = 0: joint {} ({name}) moves no mass and no motor \
