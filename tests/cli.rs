@@ -434,3 +434,17 @@ fn robots_beyond_the_joint_limits_are_refused_at_once() {
     assert_eq!(code, 1);
     assert!(err.contains(&format!("has {} movable joints, more than", MAX_JOINTS + 1)), "{err}");
 }
+
+#[test]
+fn convert_refuses_a_urdf_it_could_not_read_back() {
+    // A link 1e308 m long: its inertia about the joint overflows to NaN.
+    let path = temp_file(
+        "huge_a.yaml",
+        "name: huge_a\njoints:\n  - {a: 1e308, link: {mass: 1, com: [0.05, 0, 0]}}\n",
+    );
+    let (code, out, err) = robodyn(&["convert", path.to_str().expect("utf-8"), "--to", "urdf"]);
+    assert_eq!(code, 1);
+    assert!(out.is_empty(), "{out}");
+    assert!(err.contains("huge_a.yaml: cannot be converted to URDF: "), "{err}");
+    assert!(err.contains("must be finite"), "{err}");
+}

@@ -73,5 +73,14 @@ pub fn convert_to_urdf(robot_path: &Path, output: Option<&Path>) -> Result<Strin
         }
     };
     let text = urdf::to_urdf(&robot, &robot_path.display().to_string());
+    // Read back before it is written: a robot whose derived URDF values
+    // overflow f64 (an inertia about the joint of a link 1e308 m long, say)
+    // would otherwise be written with `NaN`s that no URDF reader takes.
+    if let Err(e) = Robot::from_urdf_str(&text, "the converted URDF") {
+        return Err(format!(
+            "{}: cannot be converted to URDF: {e} (the robot's values are too large for f64?)",
+            robot_path.display()
+        ));
+    }
     super::write_or_return(output, text)
 }
