@@ -160,6 +160,9 @@ enum Command {
             allow_hyphen_values = true
         )]
         start: Option<Vec<f64>>,
+        /// with --free: how a URDF becomes a chain
+        #[command(flatten)]
+        urdf: UrdfArgs,
     },
 }
 
@@ -177,24 +180,33 @@ fn main() -> ExitCode {
         Command::Analyze { scenario, json, out } => {
             analyze::analyze(scenario.as_deref(), json, out.as_deref())
         }
-        Command::Simulate { scenario, json, out, free, duration, step, start } => match free {
-            Some(robot) => simulate::free(simulate::FreeArgs {
-                robot: &robot,
-                // clap requires --duration with --free
-                duration: duration.unwrap_or(f64::NAN),
-                step,
-                start: start.as_deref(),
-                json,
-                out: out.as_deref(),
-            }),
-            // (clap's `requires = "free"` is not enforced beside a scenario.)
-            None if duration.is_some() || step.is_some() || start.is_some() => {
-                Err("--duration, --step and --start apply to `simulate --free ROBOT` only; a \
-                     scenario's simulation takes them from its `simulation` section"
-                    .to_string())
+        Command::Simulate { scenario, json, out, free, duration, step, start, urdf } => {
+            match free {
+                Some(robot) => simulate::free(simulate::FreeArgs {
+                    robot: &robot,
+                    // clap requires --duration with --free
+                    duration: duration.unwrap_or(f64::NAN),
+                    step,
+                    start: start.as_deref(),
+                    json,
+                    out: out.as_deref(),
+                    urdf: &urdf.options(),
+                }),
+                // (clap's `requires = "free"` is not enforced beside a scenario.)
+                None if duration.is_some()
+                    || step.is_some()
+                    || start.is_some()
+                    || urdf.tip.is_some()
+                    || urdf.tool.is_some()
+                    || urdf.accept_nonphysical_inertia =>
+                {
+                    Err("--duration, --step, --start and the URDF options apply to `simulate \
+                     --free ROBOT` only; a scenario's simulation takes them from the scenario"
+                        .to_string())
+                }
+                None => simulate::simulate(scenario.as_deref(), json, out.as_deref()),
             }
-            None => simulate::simulate(scenario.as_deref(), json, out.as_deref()),
-        },
+        }
     };
     match result {
         Ok(text) => match std::io::stdout().lock().write_all(text.as_bytes()) {

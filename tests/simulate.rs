@@ -372,6 +372,29 @@ fn bad_free_arguments() {
 }
 
 #[test]
+fn free_options_beside_a_scenario_are_an_error_and_a_urdf_takes_its_tip() {
+    // clap's `requires = "free"` lets these through beside a scenario: they
+    // would be ignored silently.
+    let all = ["--duration", "99", "--step", "0.5", "--start", "1,2,3"];
+    for extra in [&["--duration", "99"][..], &all[..], &["--tip", "link6"][..]] {
+        let mut args = vec!["simulate", "scenarios/puma_joint.yaml"];
+        args.extend_from_slice(extra);
+        let e = error_of_args(&args);
+        assert!(e.contains("apply to `simulate --free ROBOT` only"), "{extra:?}: {e}");
+    }
+    // A branching URDF (Panda and its two fingers) falls freely once its tip is named.
+    let panda = ["simulate", "--free", "tests/data/urdf/panda.urdf", "--duration", "0.02"];
+    assert!(error_of_args(&panda).contains("name the tip link"));
+    let text = ok(&run(&[&panda[..], &["--tip", "panda_link8", "--json"]].concat()));
+    let v = json(&text);
+    assert_eq!(v["dof"], 7, "{text}");
+    // Energy is kept (the integrator's drift alone) while the arm falls.
+    let kinetic = v["final_energy"]["kinetic"].as_f64().expect("kinetic energy");
+    assert!(kinetic > 1e-3, "{text}");
+    assert!(v["max_drift"].as_f64().expect("drift").abs() < 1e-6 * kinetic, "{text}");
+}
+
+#[test]
 fn a_huge_step_diverges_with_time_and_joint() {
     // h w = 0.5 s x 20 rad/s = 10, beyond RK4's stability limit (2.78).
     let line = seed_scenario_absolute().lines().count() + 1;
@@ -400,7 +423,7 @@ fn a_huge_step_diverges_with_time_and_joint() {
         "--step",
         "0.25",
     ]);
-    assert!(e.starts_with("error: the free motion diverged at t = "), "{e}");
+    assert!(e.starts_with("error: robots/seed_arm.yaml: the free motion diverged at t = "), "{e}");
     assert!(e.contains(", joint "), "{e}");
     assert_no_non_finite_text(&e);
 }

@@ -335,11 +335,13 @@ pub struct FreeArgs<'a> {
     pub start: Option<&'a [f64]>,
     pub json: bool,
     pub out: Option<&'a Path>,
+    /// how a URDF becomes a chain (`--tip`, `--tool`)
+    pub urdf: &'a robodyn::loader::urdf::UrdfOptions,
 }
 
 /// Runs `robodyn simulate --free`; returns what to print.
 pub fn free(args: FreeArgs<'_>) -> Result<String, String> {
-    let robot = Robot::from_file(args.robot).map_err(|e| e.to_string())?;
+    let robot = crate::commands::load_robot(args.robot, args.urdf)?;
     let duration = args.duration;
     if !(duration.is_finite() && duration > 0.0) {
         return Err(format!("--duration must be a finite number of seconds > 0, found {duration}"));
