@@ -111,8 +111,8 @@ impl std::fmt::Display for GenerateError {
                     ),
                     None => write!(
                         f,
-                        "one of its constants is not a finite number (values in the robot \
-                         file too large for f64)"
+                        "one of its constants is not a finite number: its mass matrix is \
+                         singular, or the robot file's values are too large for f64"
                     ),
                 }
             }
