@@ -436,3 +436,22 @@ fn simulate_help_points_to_the_doc() {
         assert!(help.contains(option), "{option}: {help}");
     }
 }
+
+#[test]
+fn huge_and_tiny_numbers_in_errors_are_written_short() {
+    // `{}` would write 1e300 with 301 digits.
+    let e = error_of_args(&["simulate", "--free", "robots/planar2.yaml", "--duration", "1e300"]);
+    assert!(e.ends_with("steps over 1e300 s"), "{e}");
+    let e = fails(&run(&[
+        "simulate",
+        path_str(&scenario_file("tiny_step", &seed_with("{step: 1e-300}"))),
+    ]));
+    assert!(e.contains("simulation.step 1e-300 s would take more than"), "{e}");
+    // The stability bound to 4 digits, not rounded to 0.0000.
+    let e = fails(&run(&[
+        "simulate",
+        path_str(&scenario_file("stiff", &seed_with("{natural_frequency: 1e5, step: 0.001}"))),
+    ]));
+    assert!(e.contains("the step must be below 0.0000278 s"), "{e}");
+    assert_no_non_finite_text(&e);
+}

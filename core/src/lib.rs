@@ -49,6 +49,7 @@ pub mod kinematics;
 pub mod lanes;
 pub mod ldlt;
 pub mod model;
+pub mod readable;
 pub mod real;
 pub mod rnea;
 pub mod scalar;

@@ -31,6 +31,7 @@ use robodyn::analysis::{JointStatistics, LimitViolation, Load, PathSampler};
 use robodyn::kinematics::ToolKinematics;
 use robodyn::model::JointLimits;
 use robodyn::nalgebra::{SVector, Vector3};
+use robodyn::readable::Readable;
 use robodyn::simulation::{
     step_count, DivergenceLimits, DivergenceReason, EnergyDrift, FreeMotion, Gains, JointTracking,
     SimulationError, State, Tracking, TrackingCase, DEFAULT_STEP, MAX_STEPS,
@@ -165,14 +166,19 @@ fn divergence_text(robot: &Robot, d: &robodyn::simulation::Divergence) -> String
     format!("at t = {:.4} s, joint {}: {what}", d.t, joint_name(robot, d.joint))
 }
 
+/// `v` to 4 significant digits (`2.828e-5`, `0.1414`).
+fn significant(v: f64) -> f64 {
+    format!("{v:.3e}").parse().unwrap_or(v)
+}
+
 /// A hint when `h w` is beyond RK4's stability limit.
 fn stability_hint(step: f64, natural_frequency: f64) -> String {
     let hw = step * natural_frequency;
     if hw > RK4_STABILITY {
         format!(
             "; the step times the natural frequency is {hw:.3}, above RK4's stability limit of \
-             about {RK4_STABILITY}: the step must be below {:.4} s, and well below for accuracy",
-            RK4_STABILITY / natural_frequency
+             about {RK4_STABILITY}: the step must be below {} s, and well below for accuracy",
+            Readable(significant(RK4_STABILITY / natural_frequency))
         )
     } else {
         String::new()
@@ -192,13 +198,13 @@ pub fn simulate(scenario: Option<&Path>, json: bool, out: Option<&Path>) -> Resu
         let message = if settings.step > duration {
             format!(
                 "simulation.step {} s is longer than the path, which takes {duration:.6} s",
-                settings.step
+                Readable(settings.step)
             )
         } else {
             format!(
                 "simulation.step {} s would take more than {MAX_STEPS} steps over the path's \
                  {duration:.3} s",
-                settings.step
+                Readable(settings.step)
             )
         };
         scenario.error(at, message).to_string()
@@ -344,14 +350,21 @@ pub fn free(args: FreeArgs<'_>) -> Result<String, String> {
     let robot = crate::commands::load_robot(args.robot, args.urdf)?;
     let duration = args.duration;
     if !(duration.is_finite() && duration > 0.0) {
-        return Err(format!("--duration must be a finite number of seconds > 0, found {duration}"));
+        return Err(format!(
+            "--duration must be a finite number of seconds > 0, found {}",
+            Readable(duration)
+        ));
     }
     let step = args.step.unwrap_or(DEFAULT_STEP);
     if !(step.is_finite() && step > 0.0) {
-        return Err(format!("--step must be a finite number of seconds > 0, found {step}"));
+        return Err(format!(
+            "--step must be a finite number of seconds > 0, found {}",
+            Readable(step)
+        ));
     }
     let steps = step_count(duration, step).map_err(|_| {
-        if step > duration {
+        let (step, duration) = (Readable(step), Readable(duration));
+        if step.0 > duration.0 {
             format!("--step {step} s is longer than --duration {duration} s")
         } else {
             format!("--step {step} s would take more than {MAX_STEPS} steps over {duration} s")

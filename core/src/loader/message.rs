@@ -51,10 +51,8 @@ pub fn num(v: f64) -> String {
         ".nan".to_owned()
     } else if v.is_infinite() {
         if v > 0.0 { ".inf" } else { "-.inf" }.to_owned()
-    } else if v != 0.0 && !(1e-5..1e16).contains(&v.abs()) {
-        format!("{v:e}")
     } else {
-        format!("{v}")
+        format!("{}", crate::readable::Readable(v))
     }
 }
 

@@ -168,12 +168,7 @@ fn origin(pose: &Pose) -> String {
 /// A number as URDF text: the shortest form that reads back exactly,
 /// exponent notation for very small or large magnitudes, `-0` as `0`.
 fn n(v: f64) -> String {
-    let v = v + 0.0;
-    if v != 0.0 && !(1e-5..1e16).contains(&v.abs()) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
+    format!("{}", crate::readable::Readable(v + 0.0))
 }
 
 fn inertial(body: &BodyModel) -> String {

@@ -1,6 +1,7 @@
 //! The one error type of the trajectory module.
 
 use core::fmt;
+use robodyn_core::readable::Readable;
 
 /// Which profile an error is about (also returned by [`Profile::kind`]).
 ///
@@ -172,16 +173,21 @@ pub enum TrajectoryError {
 impl fmt::Display for TrajectoryError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         use TrajectoryError::*;
+        // Every number through `Readable`: an input of 1e300 is not written
+        // with 301 digits.
+        let r = Readable;
         match *self {
             InvalidDuration { duration } => {
-                write!(f, "duration {duration} s: it must be finite and positive")
+                write!(f, "duration {} s: it must be finite and positive", r(duration))
             }
             InvalidLength { length } => {
-                write!(f, "path length {length}: it must be finite and positive")
+                write!(f, "path length {}: it must be finite and positive", r(length))
             }
-            InvalidSpeed { speed } => write!(f, "speed {speed}: it must be finite and positive"),
+            InvalidSpeed { speed } => {
+                write!(f, "speed {}: it must be finite and positive", r(speed))
+            }
             InvalidAcceleration { acceleration } => {
-                write!(f, "acceleration {acceleration}: it must be finite and positive")
+                write!(f, "acceleration {}: it must be finite and positive", r(acceleration))
             }
             NonFinite { what, value } => write!(f, "{what} is {value}: it must be finite"),
             JointNonFinite { joint, what, value } => {
@@ -192,7 +198,9 @@ impl fmt::Display for TrajectoryError {
                  (the duration is far too short or too long for the distance)",
             ),
             PeakSpeedTooLow { profile, length, duration, peak_speed, min_speed } => {
-                let mean = length / duration;
+                let mean = r(length / duration);
+                let (length, duration, peak_speed, min_speed) =
+                    (r(length), r(duration), r(peak_speed), r(min_speed));
                 match profile {
                     ProfileKind::TwoSegmentQuintic => write!(
                         f,
@@ -209,7 +217,9 @@ impl fmt::Display for TrajectoryError {
                 }
             }
             PeakSpeedTooHigh { profile, length, duration, peak_speed, max_speed } => {
-                let mean = length / duration;
+                let mean = r(length / duration);
+                let (length, duration, peak_speed, max_speed) =
+                    (r(length), r(duration), r(peak_speed), r(max_speed));
                 match profile {
                     ProfileKind::TwoSegmentQuintic => write!(
                         f,
@@ -228,10 +238,14 @@ impl fmt::Display for TrajectoryError {
             }
             PeakSpeedUnreachable { length, peak_speed, peak_acceleration, max_speed } => write!(
                 f,
-                "trapezoidal profile over length {length}: peak speed {peak_speed} cannot be \
-                 reached at acceleration {peak_acceleration} (accelerating to it and braking \
-                 from it take a length v²/a = {}); the highest reachable peak speed is {max_speed}",
-                peak_speed * peak_speed / peak_acceleration
+                "trapezoidal profile over length {}: peak speed {} cannot be reached at \
+                 acceleration {} (accelerating to it and braking from it take a length v²/a = \
+                 {}); the highest reachable peak speed is {}",
+                r(length),
+                r(peak_speed),
+                r(peak_acceleration),
+                r(peak_speed / peak_acceleration * peak_speed),
+                r(max_speed)
             ),
             NotARotation { pose, deviation } => write!(
                 f,
@@ -242,7 +256,8 @@ impl fmt::Display for TrajectoryError {
                 "start and end poses coincide (no translation, no rotation): nothing to move",
             ),
             ProfileLengthMismatch { profile_length, path_length } => {
-                write!(f, "the profile covers {profile_length} but the line is {path_length} long")
+                let (covered, long) = (r(profile_length), r(path_length));
+                write!(f, "the profile covers {covered} but the line is {long} long")
             }
         }
     }
