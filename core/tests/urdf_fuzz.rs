@@ -190,28 +190,36 @@ fn thousands_of_broken_inputs() {
 }
 
 /// A chain of 20,000 links loads in linear time (a quadratic search would
-/// take minutes in debug mode), and a deep nesting or a huge attribute is
-/// an error or a robot, not a stack overflow.
+/// take minutes in debug mode), with as many movable joints as a robot may
+/// have (`MAX_JOINTS`, the rest fixed) or refused at once with more; a deep
+/// nesting or a huge attribute is an error or a robot, not a stack
+/// overflow.
 #[test]
 fn large_inputs_stay_fast() {
     let n = 20_000;
-    let mut text = String::from("<robot name=\"snake\">\n<link name=\"l0\"/>\n");
-    for i in 1..=n {
-        text.push_str(&format!(
-            "<link name=\"l{i}\"><inertial><mass value=\"0.1\"/>\
-             <inertia ixx=\"1e-3\" iyy=\"1e-3\" izz=\"1e-3\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n\
-             <joint name=\"j{i}\" type=\"{}\"><parent link=\"l{}\"/><child link=\"l{i}\"/>\
-             <origin xyz=\"0 0 0.01\" rpy=\"0 1.57079632679 0\"/><axis xyz=\"0 0 1\"/></joint>\n",
-            if i % 2 == 0 { "fixed" } else { "revolute" },
-            i - 1
-        ));
-    }
-    text.push_str("</robot>\n");
+    let snake = |movable_every: usize| {
+        let mut text = String::from("<robot name=\"snake\">\n<link name=\"l0\"/>\n");
+        for i in 1..=n {
+            text.push_str(&format!(
+                "<link name=\"l{i}\"><inertial><mass value=\"0.1\"/>\
+                 <inertia ixx=\"1e-3\" iyy=\"1e-3\" izz=\"1e-3\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n\
+                 <joint name=\"j{i}\" type=\"{}\"><parent link=\"l{}\"/><child link=\"l{i}\"/>\
+                 <origin xyz=\"0 0 0.01\" rpy=\"0 1.57079632679 0\"/><axis xyz=\"0 0 1\"/></joint>\n",
+                if i % movable_every == 1 { "revolute" } else { "fixed" },
+                i - 1
+            ));
+        }
+        text.push_str("</robot>\n");
+        text
+    };
+    let every = n / robodyn_core::model::MAX_JOINTS;
     let started = std::time::Instant::now();
-    let loaded = urdf::load(&text, NAME, &UrdfOptions::default()).expect("loads");
-    assert_eq!(loaded.robot.dof(), n / 2);
-    // l0 to the tip l19999 (l20000 is beyond it, on a fixed joint).
-    assert_eq!(loaded.chain.len(), n);
+    let loaded = urdf::load(&snake(every), NAME, &UrdfOptions::default()).expect("loads");
+    assert_eq!(loaded.robot.dof(), robodyn_core::model::MAX_JOINTS);
+    // l0 to the tip l19981, the last link a revolute joint moves.
+    assert_eq!(loaded.chain.len(), n - every + 2);
+    let e = urdf::load(&snake(2), NAME, &UrdfOptions::default()).expect_err("too many joints");
+    assert!(e.message().contains("has 10000 movable joints, more than the 1000"), "{e}");
     assert!(started.elapsed().as_secs() < 60, "{:?}", started.elapsed());
 
     let deep =

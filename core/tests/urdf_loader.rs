@@ -425,3 +425,32 @@ fn documents_that_are_no_urdf_refused() {
     assert!(e.message().starts_with("XML: "), "{e}");
     refused_at("<robot name=\"r\"/>", &none(), "<robot", 0, "the robot has no <link>");
 }
+
+#[test]
+fn an_inertial_needs_one_inertia_and_a_link_one_inertial() {
+    let fore = r#"<inertial><mass value="1.5"/><inertia ixx="0.01" iyy="0.01" izz="0.005" ixy="0" ixz="0" iyz="0"/></inertial>"#;
+    assert!(ARM.contains(fore));
+    // No <inertia>: urdfdom refuses it too (it is not a zero inertia).
+    let text =
+        ARM.replace(fore, r#"<inertial><mass value="1.5"/></inertial>"#).replace("EXTRA", "");
+    refused_at(
+        &text,
+        &none(),
+        r#"<inertial><mass value="1.5"/></inertial>"#,
+        0,
+        "<inertial> needs an <inertia>",
+    );
+    // A second <inertial> (or <mass>, <inertia>) would be dropped silently.
+    let text = ARM.replace(fore, &format!("{fore}\n    {fore}")).replace("EXTRA", "");
+    let second = text.find(fore).map(|at| at + fore.len() + 5).expect("the first");
+    refused_at_byte(&text, &none(), second, "<link> has a second <inertial>: it takes one");
+    let twice = fore.replace(r#"<mass value="1.5"/>"#, r#"<mass value="1.5"/><mass value="2.5"/>"#);
+    let text = ARM.replace(fore, &twice).replace("EXTRA", "");
+    refused_at(
+        &text,
+        &none(),
+        r#"<mass value="2.5"/>"#,
+        0,
+        "<inertial> has a second <mass>: it takes one",
+    );
+}

@@ -22,7 +22,8 @@
 //!   rigidly carry no joint and do not enter the dynamics);
 //! - joints `revolute`, `continuous` (no position limit) and `prismatic`,
 //!   with `origin xyz rpy` and a unit `axis` (default `1 0 0`, as URDF);
-//!   `inertial` (origin, mass, inertia; missing = massless); `limit` (lower,
+//!   `inertial` (origin, mass, inertia, one of each; no `inertial` =
+//!   massless, an `inertial` without `inertia` refused); `limit` (lower,
 //!   upper, velocity, effort: a velocity or effort of 0, which URDF files use
 //!   for "unknown", is no limit); `dynamics damping friction` (viscous and
 //!   Coulomb friction);
@@ -45,7 +46,8 @@
 //! no root reaches (a cycle), several roots or none, a joint naming a link
 //! that does not exist, duplicate link or joint names, a tip or tool that
 //! does not exist (or a tool not rigidly attached to the tip), a chain with
-//! no movable joint, zero axes and axes whose length is off 1 by more than
+//! no movable joint or more than [`MAX_JOINTS`](crate::model::MAX_JOINTS),
+//! a second `inertial`, `mass` or `inertia`, zero axes and axes whose length is off 1 by more than
 //! 1e-6, negative masses, negative damping, friction, velocity or effort,
 //! `lower > upper`, inertias that are not physically possible (the YAML
 //! loader's checks and messages; [`UrdfOptions::accept_nonphysical_inertia`]
@@ -239,6 +241,20 @@ impl<'a> Reader<'a, '_> {
         node.children().find(|c| c.is_element() && c.tag_name().name() == tag)
     }
 
+    /// The one `<tag>` child of `node`, if any; a second is an error at it
+    /// (URDF allows one, and its readers take the first silently).
+    fn only_child(&self, node: Node<'a, 'a>, tag: &str) -> R<Option<Node<'a, 'a>>> {
+        let mut children = node.children().filter(|c| c.is_element() && c.tag_name().name() == tag);
+        let first = children.next();
+        match children.next() {
+            Some(second) => Err(self.err(
+                second,
+                format!("<{}> has a second <{tag}>: it takes one", node.tag_name().name()),
+            )),
+            None => Ok(first),
+        }
+    }
+
     fn number_text(&self, node: Node, attr: &str, text: &str) -> R<f64> {
         let what = format!("<{} {attr}>", node.tag_name().name());
         let v: f64 = text.trim().parse().map_err(|_| {
@@ -326,9 +342,12 @@ impl<'a> Reader<'a, '_> {
     }
 
     fn link(&mut self, node: Node<'a, 'a>, name: &str) -> R<Link> {
-        let Some(inertial) = Self::child(node, "inertial") else { return Ok(Link::default()) };
+        let Some(inertial) = self.only_child(node, "inertial")? else {
+            return Ok(Link::default());
+        };
         let pose = self.origin(inertial)?;
-        let mass_node = Self::child(inertial, "mass")
+        let mass_node = self
+            .only_child(inertial, "mass")?
             .ok_or_else(|| self.err(inertial, "<inertial> needs a <mass>".to_owned()))?;
         let mass = self.required_number(mass_node, "value")?;
         if mass < 0.0 {
@@ -338,16 +357,18 @@ impl<'a> Reader<'a, '_> {
                 format!("the mass of link {} must be >= 0 kg, found {}", quote(name), num(mass)),
             ));
         }
-        let i = match Self::child(inertial, "inertia") {
-            Some(n) => Inertia {
-                xx: self.required_number(n, "ixx")?,
-                yy: self.required_number(n, "iyy")?,
-                zz: self.required_number(n, "izz")?,
-                xy: self.required_number(n, "ixy")?,
-                xz: self.required_number(n, "ixz")?,
-                yz: self.required_number(n, "iyz")?,
-            },
-            None => Inertia::default(),
+        // (urdfdom refuses an <inertial> without one too, rather than read
+        // a zero inertia.)
+        let inertia_node = self
+            .only_child(inertial, "inertia")?
+            .ok_or_else(|| self.err(inertial, "<inertial> needs an <inertia>".to_owned()))?;
+        let i = Inertia {
+            xx: self.required_number(inertia_node, "ixx")?,
+            yy: self.required_number(inertia_node, "iyy")?,
+            zz: self.required_number(inertia_node, "izz")?,
+            xy: self.required_number(inertia_node, "ixy")?,
+            xz: self.required_number(inertia_node, "ixz")?,
+            yz: self.required_number(inertia_node, "iyz")?,
         };
         if let Err(problem) = inertia::check(&i) {
             let message =
@@ -355,8 +376,7 @@ impl<'a> Reader<'a, '_> {
             if self.options.accept_nonphysical_inertia {
                 self.warnings.push(message);
             } else {
-                let at = Self::child(inertial, "inertia").unwrap_or(inertial);
-                return Err(self.err(at, message));
+                return Err(self.err(inertia_node, message));
             }
         }
         // The inertia is given in the inertial frame: turn it into the link frame.
