@@ -170,17 +170,27 @@ fn thousands_of_broken_inputs() {
 }
 
 /// Large inputs stay linear-ish: many joints, many keys, big merges (a
-/// quadratic key search would take minutes here in debug mode).
+/// quadratic key search would take minutes here in debug mode). Beyond
+/// `MAX_JOINTS` the joints are still read (a bad one is reported where it
+/// is), then refused for their number.
 #[test]
 fn large_inputs_stay_fast() {
     let n = 20_000;
-    let mut text = String::from("name: r\njoints:\n");
-    for i in 0..n {
-        text.push_str(&format!("  - name: j{i}\n"));
-    }
-    let r = Robot::from_yaml_str(&text, NAME).unwrap();
-    assert_eq!(r.dof(), n);
-    assert_eq!(r.joint_names[n - 1], format!("j{}", n - 1));
+    let joints = |count: usize| {
+        let mut text = String::from("name: r\njoints:\n");
+        for i in 0..count {
+            text.push_str(&format!("  - name: j{i}\n"));
+        }
+        text
+    };
+    let most = robodyn_core::model::MAX_JOINTS;
+    let r = Robot::from_yaml_str(&joints(most), NAME).unwrap();
+    assert_eq!(r.dof(), most);
+    assert_eq!(r.joint_names[most - 1], format!("j{}", most - 1));
+    let mut text = joints(n);
+    let e = Robot::from_yaml_str(&text, NAME).unwrap_err();
+    assert_eq!((e.line(), e.column()), (Some(3), Some(3)), "{e}");
+    assert!(e.message().contains("joints lists 20000 joints, more than the 1000"), "{e}");
 
     // a duplicate name at the very end
     text.push_str("  - name: j0\n");

@@ -112,15 +112,6 @@ impl Reader<'_> {
 
         let joints_node = self.required(&f, "joints")?;
         let items = self.non_empty_list(joints_node, "joints", "joint", "- a: ...")?;
-        if items.len() > MAX_JOINTS {
-            return Err(self.err(
-                joints_node,
-                format!(
-                    "joints lists {} joints, more than the {MAX_JOINTS} robodyn takes",
-                    items.len()
-                ),
-            ));
-        }
         let mut joints = Vec::with_capacity(items.len());
         let mut joint_names: Vec<String> = Vec::with_capacity(items.len());
         let mut name_index: BTreeMap<String, usize> = BTreeMap::new();
@@ -136,6 +127,17 @@ impl Reader<'_> {
             name_index.insert(name.clone(), i);
             joints.push(joint);
             joint_names.push(name);
+        }
+        // After the joints are read (in linear time), so that an error in one
+        // of them is reported where it is.
+        if items.len() > MAX_JOINTS {
+            return Err(self.err(
+                joints_node,
+                format!(
+                    "joints lists {} joints, more than the {MAX_JOINTS} robodyn takes",
+                    items.len()
+                ),
+            ));
         }
 
         let tool = match f.get("tool") {
