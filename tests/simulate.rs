@@ -455,3 +455,20 @@ fn huge_and_tiny_numbers_in_errors_are_written_short() {
     assert!(e.contains("the step must be below 0.0000278 s"), "{e}");
     assert_no_non_finite_text(&e);
 }
+
+#[test]
+fn a_massless_last_joint_is_named_when_the_simulation_stops() {
+    // The NaN spreads from joint 2 to joint 1 (which the divergence reports
+    // first); the message names the joint that moves no mass.
+    let robot = "name: t\njoints:\n  - {a: 0.3, link: {mass: 1, com: [-0.15, 0, 0], inertia: \
+                 {xx: 0.01, yy: 0.01, zz: 0.01}}}\n  - {a: 0.3, link: {mass: 0}}\n";
+    let dir = temp_dir("massless_last");
+    let robot = write(&dir, "massless_last.yaml", robot);
+    let text = format!(
+        "robot: {}\npath: {{joint: {{from: [0, 0], to: [1, 1]}}}}\nprofile: {{kind: quintic, \
+         duration: 2}}\nsamples: 201\n",
+        robot.display()
+    );
+    let e = fails(&run(&["simulate", path_str(&write(&dir, "scenario.yaml", &text))]));
+    assert!(e.contains("the mass matrix is singular (joint 2 (joint2) moves no mass"), "{e}");
+}

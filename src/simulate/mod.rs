@@ -151,8 +151,19 @@ fn joint_name(robot: &Robot, joint: usize) -> String {
 fn divergence_text(robot: &Robot, d: &robodyn::simulation::Divergence) -> String {
     let what = match d.reason {
         DivergenceReason::NonFiniteState => "its position or rate is no longer finite".to_owned(),
+        // NaN spreads to every joint from the one that moves no mass: name
+        // that one when M(0) shows it.
         DivergenceReason::NonFiniteDynamics => {
-            "its torque or acceleration is not finite (a singular mass matrix?)".to_owned()
+            match robodyn::DynamicNewtonEuler::new(robot).singular_joint() {
+                Some(joint) => format!(
+                    "its torque or acceleration is not finite: the mass matrix is singular \
+                     (joint {} moves no mass and no motor inertia at q = 0)",
+                    joint_name(robot, joint)
+                ),
+                None => {
+                    "its torque or acceleration is not finite (a singular mass matrix?)".to_owned()
+                }
+            }
         }
         DivergenceReason::TrackingError { error, limit } => format!(
             "tracking error {error:.3e} {} beyond the limit of {limit} (the state ran away)",
