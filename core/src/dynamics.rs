@@ -356,18 +356,17 @@ impl DynamicNewtonEuler {
         Ok(tau)
     }
 
-    /// The joint (0-based) at which `M(q = 0)` is singular, if it is: the
-    /// first pivot of its factorisation ([`crate::ldlt`], from the last
-    /// joint to the first) that is not positive relative to `M`'s largest
-    /// diagonal entry, a joint that moves no mass and no motor inertia
-    /// there. Forward dynamics and `M⁻¹` do not exist for such a robot.
-    /// `None` too when `M(0)` is not finite (values too large for `f64`):
-    /// no joint is to blame then.
-    pub fn singular_joint(&self) -> Option<usize> {
+    /// Why `M(q = 0)` has no inverse, if it has none: not finite (values
+    /// too large for `f64`: no joint is to blame), or singular at the first
+    /// pivot of its factorisation ([`crate::ldlt`], from the last joint to
+    /// the first) that is not positive relative to `M`'s largest diagonal
+    /// entry, a joint that moves no mass and no motor inertia there.
+    /// Forward dynamics and `M⁻¹` do not exist for such a robot.
+    pub fn mass_matrix_defect(&self) -> Option<MassMatrixDefect> {
         let n = self.dof();
         let mut mass = self.mass_matrix(&alloc::vec![0.0; n]).ok()?;
         if !mass.iter().all(|m| m.is_finite()) {
-            return None;
+            return Some(MassMatrixDefect::NotFinite);
         }
         let scale =
             (0..n).filter_map(|i| mass.get(i * n + i)).fold(0.0_f64, |a, &b| a.max(b.abs()));
@@ -376,5 +375,28 @@ impl DynamicNewtonEuler {
         (0..n)
             .rev()
             .find(|&j| mass.get(j * n + j).is_none_or(|&d| d.is_nan() || d <= 1e-12 * scale))
+            .map(|joint| MassMatrixDefect::NoInertia { joint })
     }
+
+    /// The joint (0-based) that makes `M(q = 0)` singular, if one does
+    /// ([`DynamicNewtonEuler::mass_matrix_defect`]).
+    pub fn singular_joint(&self) -> Option<usize> {
+        match self.mass_matrix_defect()? {
+            MassMatrixDefect::NoInertia { joint } => Some(joint),
+            MassMatrixDefect::NotFinite => None,
+        }
+    }
+}
+
+/// Why a mass matrix has no inverse ([`DynamicNewtonEuler::mass_matrix_defect`]).
+#[cfg(feature = "alloc")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MassMatrixDefect {
+    /// an entry is NaN or infinite: the robot's values are too large for `f64`
+    NotFinite,
+    /// joint `joint` (0-based) moves no mass and no motor inertia
+    NoInertia {
+        /// the joint, 0-based
+        joint: usize,
+    },
 }

@@ -60,9 +60,9 @@ pub mod trig_f32;
 pub mod loader;
 
 pub use body::{BodyModel, JointMotion};
-#[cfg(feature = "alloc")]
-pub use dynamics::DynamicNewtonEuler;
 pub use dynamics::{DofMismatch, Dynamics, NewtonEuler};
+#[cfg(feature = "alloc")]
+pub use dynamics::{DynamicNewtonEuler, MassMatrixDefect};
 pub use frames::Transform;
 pub use kinematics::ToolKinematics;
 #[cfg(feature = "yaml")]

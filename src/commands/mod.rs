@@ -8,7 +8,7 @@ pub use urdf::convert_to_urdf;
 use robodyn::kinematics::{Kinematics, ToolKinematics};
 use robodyn::loader::urdf::UrdfOptions;
 use robodyn::nalgebra::{SMatrix, SVector};
-use robodyn::{DynamicNewtonEuler, Dynamics, JointType, NewtonEuler, Robot};
+use robodyn::{DynamicNewtonEuler, Dynamics, JointType, MassMatrixDefect, NewtonEuler, Robot};
 use robodyn_codegen::stats::OpCounts;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
@@ -76,19 +76,18 @@ pub fn check(path: &Path, options: &UrdfOptions) -> Result<String, String> {
     Ok(out)
 }
 
-/// Why `M(q)` is singular at `q = 0`, if it is
-/// ([`DynamicNewtonEuler::singular_joint`]): forward dynamics and `M⁻¹` do
-/// not exist for it.
+/// Why `M(q)` has no inverse at `q = 0`, if it has none
+/// ([`DynamicNewtonEuler::mass_matrix_defect`]): forward dynamics and `M⁻¹`
+/// do not exist for it.
 pub fn singular_mass_matrix(robot: &Robot) -> Option<String> {
-    let solver = DynamicNewtonEuler::new(robot);
-    let mass = solver.mass_matrix(&vec![0.0; solver.dof()]).ok()?;
-    if !mass.iter().all(|m| m.is_finite()) {
-        return Some(
-            "the mass matrix at q = 0 is not finite: the robot's values are too large for f64"
-                .to_string(),
-        );
-    }
-    let joint = solver.singular_joint()?;
+    let joint =
+        match DynamicNewtonEuler::new(robot).mass_matrix_defect()? {
+            MassMatrixDefect::NotFinite => return Some(
+                "the mass matrix at q = 0 is not finite: the robot's values are too large for f64"
+                    .to_string(),
+            ),
+            MassMatrixDefect::NoInertia { joint } => joint,
+        };
     let name = robot.joint_names.get(joint).map_or("", String::as_str);
     Some(format!(
         "the mass matrix is singular at q = 0: joint {} ({name}) moves no mass and no motor \

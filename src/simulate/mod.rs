@@ -374,8 +374,9 @@ pub fn free(args: FreeArgs<'_>) -> Result<String, String> {
         ));
     }
     let steps = step_count(duration, step).map_err(|_| {
+        let longer = step > duration;
         let (step, duration) = (Readable(step), Readable(duration));
-        if step.0 > duration.0 {
+        if longer {
             format!("--step {step} s is longer than --duration {duration} s")
         } else {
             format!("--step {step} s would take more than {MAX_STEPS} steps over {duration} s")

@@ -47,8 +47,8 @@
 //! that does not exist, duplicate link or joint names, a tip or tool that
 //! does not exist (or a tool not rigidly attached to the tip), a chain with
 //! no movable joint or more than [`MAX_JOINTS`](crate::model::MAX_JOINTS),
-//! a second `inertial`, `mass` or `inertia`, zero axes and axes whose length is off 1 by more than
-//! 1e-6, negative masses, negative damping, friction, velocity or effort,
+//! a second `inertial`, `mass` or `inertia`, zero axes and axes whose
+//! length is off 1 by more than 1e-6, negative masses, negative damping, friction, velocity or effort,
 //! `lower > upper`, inertias that are not physically possible (the YAML
 //! loader's checks and messages; [`UrdfOptions::accept_nonphysical_inertia`]
 //! turns them into warnings), numbers that are not finite, missing required
