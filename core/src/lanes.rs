@@ -6,9 +6,10 @@
 //! x86-64 target, one AVX register with `-C target-cpu=native` on a CPU
 //! that has it, NEON on aarch64). Every operation is the scalar type's
 //! IEEE operation lane by lane, with no fused multiply-add, and `sin_cos`
-//! is the scalar kernel ([`crate::trig`], [`crate::trig_f32`]) over the
-//! lanes: so each lane of a result is bit for bit what the scalar type
-//! gives for that state (`robodyn::batch`'s guarantee rests on this).
+//! is the scalar kernel ([`crate::trig`], [`crate::trig_f32`]), written once
+//! over [`crate::trig_ops::TrigOps`], on the whole vector: so each lane of a
+//! result is bit for bit what the scalar type gives for that state
+//! (`robodyn::batch`'s guarantee rests on this).
 
 use crate::{Real, Scalar};
 use core::fmt;
@@ -19,7 +20,7 @@ use num_traits::{One, Zero};
 macro_rules! lanes {
     (
         $(#[$doc:meta])*
-        $name:ident($simd:ty), $scalar:ty, $lanes:literal, $trig:path, $short_path:path, $slow_lanes:path
+        $name:ident($simd:ty), $scalar:ty, $lanes:literal, $short_path:path, $slow_lanes:path
     ) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Default, PartialEq)]
@@ -147,11 +148,11 @@ macro_rules! lanes {
                 Self::splat(<$scalar as Scalar>::constant(value))
             }
 
-            /// The scalar kernel over the lanes.
+            /// The scalar kernel on the lanes ([`Real::sin_cos_n`] of one angle).
             #[inline(always)]
             fn sin_cos(self) -> (Self, Self) {
-                let (sin, cos) = $trig(self.to_array());
-                (Self::from_array(sin), Self::from_array(cos))
+                let ([sin], [cos]) = <Self as Real>::sin_cos_n([self]);
+                (sin, cos)
             }
 
             /// Lane by lane `(x > 0) - (x < 0)`: 1, -1, or 0 for zero and NaN.
@@ -191,9 +192,9 @@ macro_rules! lanes {
                 let mut slow = [false; N];
                 let angles = x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()).zip(slow.iter_mut());
                 for (((x, s), c), slow) in angles {
-                    let (mut sin_lanes, mut cos_lanes) = ([0.0; $lanes], [0.0; $lanes]);
-                    *slow = $short_path(&x.to_array(), &mut sin_lanes, &mut cos_lanes) != 0;
-                    (*s, *c) = (Self::from_array(sin_lanes), Self::from_array(cos_lanes));
+                    let (sin_lanes, cos_lanes, slow_lanes) = $short_path(x.0);
+                    *slow = slow_lanes.any();
+                    (*s, *c) = ($name(sin_lanes), $name(cos_lanes));
                 }
                 if slow.contains(&true) {
                     let angles = x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()).zip(slow);
@@ -364,13 +365,13 @@ macro_rules! lanes {
 
 lanes! {
     /// Four `f64` states in one value.
-    F64x4(wide::f64x4), f64, 4, crate::trig::sin_cos_n, crate::trig::short_path_n,
+    F64x4(wide::f64x4), f64, 4, crate::trig::short_path_lanes,
     crate::trig::slow_lanes_n
 }
 
 lanes! {
     /// Eight `f32` states in one value.
-    F32x8(wide::f32x8), f32, 8, crate::trig_f32::sin_cos_n, crate::trig_f32::short_path_n,
+    F32x8(wide::f32x8), f32, 8, crate::trig_f32::short_path,
     crate::trig_f32::slow_lanes_n
 }
 

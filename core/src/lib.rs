@@ -55,6 +55,7 @@ pub mod rnea;
 pub mod scalar;
 pub mod trig;
 pub mod trig_f32;
+pub mod trig_ops;
 
 #[cfg(feature = "yaml")]
 pub mod loader;

@@ -19,10 +19,16 @@
 //!   the angles repeat, as a branch predictor learns a short input pool,
 //!   about twice as slow on angles it cannot predict).
 //!
+//! - Written once over [`TrigOps`]: one `f64`, or the `f64x4` of the
+//!   `F64x4` lanes (one AVX register, or two SSE2 ones), each lane through
+//!   the same operations, so a lane's result is bit for bit one call's.
+//!
 //! The result is within 1 ulp of `libm::sincos` (the tests check that on
 //! millions of arguments, special values included) and bit-identical to it
 //! for over 99.6 % of joint angles; where the two differ, each is closer to
 //! the exact value about half the time (both under 0.72 ulp from it).
+
+use crate::trig_ops::TrigOps;
 
 /// `|x|` at or below this uses the exact Cody–Waite reduction (`|k| <= 2^19`).
 const INLINE_BOUND: f64 = 524_288.0 * core::f64::consts::FRAC_PI_2;
@@ -83,9 +89,9 @@ const CANCELLATION: f64 = 1.0 / 4096.0;
 
 /// `k = round(x 2/pi)` as a float, and its low bits.
 #[inline(always)]
-fn nearest_quadrant(x: f64) -> (f64, u64) {
-    let shifted = x * FRAC_2_PI + ROUND;
-    (shifted - ROUND, shifted.to_bits())
+fn nearest_quadrant<T: TrigOps<Scalar = f64>>(x: T) -> (T, T::Bits) {
+    let shifted = x * T::splat(FRAC_2_PI) + T::splat(ROUND);
+    (shifted - T::splat(ROUND), shifted.to_bits())
 }
 
 /// `sin_cos` of `N` angles at once, lane by lane, bit-identical to `N` calls
@@ -115,8 +121,9 @@ pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
 /// results in every lane when `slow` is 0. When it is not, some lane needs
 /// the slow path: its results are not to be used, and every other lane's
 /// are [`sin_cos`]'s ([`slow_lanes_n`] mends the first kind and keeps the
-/// second). SIMD lanes ([`crate::lanes`]) run it on every angle first, then
-/// [`slow_lanes_n`] on the angles that reported a slow lane.
+/// second). SIMD lanes ([`crate::lanes`]) run the same on each angle's
+/// vector ([`short_path_lanes`]), then [`slow_lanes_n`] on the angles that
+/// reported a slow lane.
 #[inline(always)]
 pub fn short_path_n<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut [f64; N]) -> u64 {
     let mut slow = 0u64;
@@ -148,22 +155,21 @@ pub fn slow_lanes_n<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut 
 /// + hi + lo`, `k mod 4` in the low bits of `quadrant`, and whether `x`
 /// needs [`sin_cos_slow`] instead (out of range, or cancellation).
 #[inline(always)]
-fn short_reduction(x: f64) -> (f64, f64, u64, bool) {
+fn short_reduction<T: TrigOps<Scalar = f64>>(x: T) -> (T, T, T::Bits, T::Mask) {
     let (k, quadrant) = nearest_quadrant(x);
     // fdlibm's first round: x - k PIO2_1 is exact (Sterbenz: the two are
     // within a factor of 2 of each other, or k = 0), and k (pi/2 - PIO2_1)
     // is good to about 2^-86 |k|; hi + lo is r to within that.
-    let t = x - k * PIO2_1;
-    let w = k * PIO2_1T;
+    let t = x - k * T::splat(PIO2_1);
+    let w = k * T::splat(PIO2_1T);
     let hi = t - w;
     let lo = (t - hi) - w;
-    #[allow(clippy::neg_cmp_op_on_partial_ord)]
-    let far = !(x.abs() <= FAST_BOUND);
+    let far = x.abs().not_le(T::splat(FAST_BOUND));
     // Unless r is so small that the 2^-86 |k| error matters (x within 2^-12
     // of a non-zero multiple of pi/2, a few arguments in 10^4): then the
     // exact reduction, out of line. (`min(|k|, 1)` is 0 for k = 0, where
     // r = x is exact: one test.)
-    let cancels = hi.abs() < CANCELLATION * k.abs().min(1.0);
+    let cancels = hi.abs().lt(T::splat(CANCELLATION) * k.abs().min(T::splat(1.0)));
     (hi, lo, quadrant, far | cancels)
 }
 
@@ -198,38 +204,51 @@ fn sin_cos_slow(x: f64) -> (f64, f64) {
 /// `(sin x, cos x)` from `x = k pi/2 + hi + lo`, `quadrant = k mod 4` in
 /// the low bits.
 #[inline(always)]
-fn finish(hi: f64, lo: f64, quadrant: u64) -> (f64, f64) {
+fn finish<T: TrigOps<Scalar = f64>>(hi: T, lo: T, quadrant: T::Bits) -> (T, T) {
     let s = kernel_sin(hi, lo);
     let c = kernel_cos(hi, lo);
     // Quadrant k mod 4: (s, c), (c, -s), (-s, -c), (-c, s).
-    let swap = 0u64.wrapping_sub(quadrant & 1);
+    let (one, two) = (T::splat_bits(1), T::splat_bits(2));
+    let swap = T::wrapping_sub(T::splat_bits(0), quadrant & one);
     let (s_bits, c_bits) = (s.to_bits(), c.to_bits());
     let first = (s_bits & !swap) | (c_bits & swap);
     let second = (c_bits & !swap) | (s_bits & swap);
-    let sin_sign = (quadrant & 2) << 62;
-    let cos_sign = (quadrant.wrapping_add(1) & 2) << 62;
-    (f64::from_bits(first ^ sin_sign), f64::from_bits(second ^ cos_sign))
+    let sin_sign = T::shl(quadrant & two, 62);
+    let cos_sign = T::shl(T::wrapping_add(quadrant, one) & two, 62);
+    (T::from_bits(first ^ sin_sign), T::from_bits(second ^ cos_sign))
 }
 
 /// `sin(x + y)` for `|x| <= pi/4`, `|y|` below half an ulp of `x`.
 #[inline(always)]
-fn kernel_sin(x: f64, y: f64) -> f64 {
+fn kernel_sin<T: TrigOps<Scalar = f64>>(x: T, y: T) -> T {
+    let c = T::splat;
     let z = x * x;
     let w = z * z;
-    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+    let r = c(S2) + z * (c(S3) + z * c(S4)) + z * w * (c(S5) + z * c(S6));
     let v = z * x;
-    x - ((z * (0.5 * y - v * r) - y) - v * S1)
+    x - ((z * (c(0.5) * y - v * r) - y) - v * c(S1))
 }
 
 /// `cos(x + y)` for `|x| <= pi/4`, `|y|` below half an ulp of `x`.
 #[inline(always)]
-fn kernel_cos(x: f64, y: f64) -> f64 {
+fn kernel_cos<T: TrigOps<Scalar = f64>>(x: T, y: T) -> T {
+    let c = T::splat;
     let z = x * x;
     let w = z * z;
-    let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
-    let hz = 0.5 * z;
-    let w = 1.0 - hz;
-    w + (((1.0 - w) - hz) + (z * r - x * y))
+    let r = z * (c(C1) + z * (c(C2) + z * c(C3))) + w * w * (c(C4) + z * (c(C5) + z * c(C6)));
+    let hz = c(0.5) * z;
+    let w = c(1.0) - hz;
+    w + (((c(1.0) - w) - hz) + (z * r - x * y))
+}
+
+/// [`short_path_n`] of one SIMD vector of angles: `(sin, cos, slow)`,
+/// `slow` a mask of the lanes that need the slow path (their `sin` and
+/// `cos` are not to be used: [`slow_lanes_n`] mends them).
+#[inline(always)]
+pub fn short_path_lanes(x: wide::f64x4) -> (wide::f64x4, wide::f64x4, wide::f64x4) {
+    let (hi, lo, quadrant, slow) = short_reduction(x);
+    let (sin, cos) = finish(hi, lo, quadrant);
+    (sin, cos, slow)
 }
 
 #[cfg(test)]

@@ -11,11 +11,15 @@
 //!   `[-pi/4, pi/4]` (degree 7 and 8).
 //! - Quadrant: `k mod 4` swaps and negates the two results with integer
 //!   masks on their bits, as in the `f64` kernel.
+//! - Written once over [`TrigOps`]: one `f32`, or the `f32x8` of the
+//!   `F32x8` lanes, each lane through the same operations.
 //! - Beyond 8192, infinities and NaN: `libm::sincosf` (which computes in
 //!   `f64`, slow on an `f32`-only FPU but never reached by joint angles).
 //!
 //! The tests measure the error against the correctly rounded value over
 //! millions of arguments (README, Embedding, states the bound).
+
+use crate::trig_ops::TrigOps;
 
 /// `|x|` at or below this takes the three-part reduction.
 const FAST_BOUND: f32 = 8192.0;
@@ -82,16 +86,27 @@ pub fn slow_lanes_n<const N: usize>(x: &[f32; N], sin: &mut [f32; N], cos: &mut 
 pub fn short_path_n<const N: usize>(x: &[f32; N], sin: &mut [f32; N], cos: &mut [f32; N]) -> u32 {
     let mut slow = 0u32;
     for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
-        let shifted = x * FRAC_2_PI + ROUND;
-        let k = shifted - ROUND;
-        let quadrant = shifted.to_bits();
-        let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
-        let far = !(x.abs() <= FAST_BOUND);
+        let far;
+        (*s, *c, far) = short_path(x);
         slow |= u32::from(far);
-        (*s, *c) = finish(r, quadrant);
     }
     slow
+}
+
+/// [`short_path_n`] of one number or of a SIMD vector of them: `(sin, cos,
+/// slow)`, `slow` (a mask for lanes) set where the angle needs the slow
+/// path (its `sin` and `cos` are not to be used: [`slow_lanes_n`] mends
+/// them).
+#[inline(always)]
+pub fn short_path<T: TrigOps<Scalar = f32>>(x: T) -> (T, T, T::Mask) {
+    let c = T::splat;
+    let shifted = x * c(FRAC_2_PI) + c(ROUND);
+    let k = shifted - c(ROUND);
+    let quadrant = shifted.to_bits();
+    let r = ((x - k * c(PIO2_1)) - k * c(PIO2_2)) - k * c(PIO2_3);
+    let far = x.abs().not_le(c(FAST_BOUND));
+    let (sin, cos) = finish(r, quadrant);
+    (sin, cos, far)
 }
 
 /// Out of the short reduction's range, infinities and NaN.
@@ -104,19 +119,21 @@ fn far_sin_cos(x: f32) -> (f32, f32) {
 /// `(sin x, cos x)` from `x = k pi/2 + r`, `quadrant = k mod 4` in the low
 /// bits.
 #[inline(always)]
-fn finish(r: f32, quadrant: u32) -> (f32, f32) {
+fn finish<T: TrigOps<Scalar = f32>>(r: T, quadrant: T::Bits) -> (T, T) {
+    let c = T::splat;
     let z = r * r;
-    let s = r + r * z * (S1 + z * (S2 + z * S3));
+    let s = r + r * z * (c(S1) + z * (c(S2) + z * c(S3)));
     // sin r has the sign of r on [-pi/4, pi/4]; the sum above loses it only
     // for r = -0 (-0 + 0 = +0), where this puts it back.
-    let s = f32::from_bits(s.to_bits() | (r.to_bits() & 0x8000_0000));
-    let c = (1.0 - 0.5 * z) + z * z * (C1 + z * (C2 + z * C3));
+    let s = T::from_bits(s.to_bits() | (r.to_bits() & T::splat_bits(0x8000_0000)));
+    let cos = (c(1.0) - c(0.5) * z) + z * z * (c(C1) + z * (c(C2) + z * c(C3)));
     // Quadrant k mod 4: (s, c), (c, -s), (-s, -c), (-c, s).
-    let swap = 0u32.wrapping_sub(quadrant & 1);
-    let (s_bits, c_bits) = (s.to_bits(), c.to_bits());
+    let (one, two) = (T::splat_bits(1), T::splat_bits(2));
+    let swap = T::wrapping_sub(T::splat_bits(0), quadrant & one);
+    let (s_bits, c_bits) = (s.to_bits(), cos.to_bits());
     let first = (s_bits & !swap) | (c_bits & swap);
     let second = (c_bits & !swap) | (s_bits & swap);
-    let sin_sign = (quadrant & 2) << 30;
-    let cos_sign = (quadrant.wrapping_add(1) & 2) << 30;
-    (f32::from_bits(first ^ sin_sign), f32::from_bits(second ^ cos_sign))
+    let sin_sign = T::shl(quadrant & two, 30);
+    let cos_sign = T::shl(T::wrapping_add(quadrant, one) & two, 30);
+    (T::from_bits(first ^ sin_sign), T::from_bits(second ^ cos_sign))
 }

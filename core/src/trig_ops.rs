@@ -1,0 +1,258 @@
+//! The operations the `sin_cos` kernels ([`crate::trig`],
+//! [`crate::trig_f32`]) are written in, on one number (`f64`, `f32`) and on
+//! `wide`'s SIMD vectors of them (`f64x4`, `f32x8`): so each kernel is
+//! written once, and a vector runs each lane through exactly the operations
+//! one number goes through (IEEE arithmetic lane by lane, no fused
+//! multiply-add), which is what makes a batch bit-identical to one call per
+//! state.
+//!
+//! (Before, the lanes ran the scalar kernel on arrays, each angle's vector
+//! stored to the stack and its results loaded back: the same arithmetic,
+//! slower; README, "Batches of states", has the measurement.)
+
+use core::ops::{Add, BitAnd, BitOr, BitXor, Mul, Not, Sub};
+
+/// One number or a SIMD vector of them, with the bit-level operations of
+/// the kernels' quadrant step.
+pub trait TrigOps: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> {
+    /// The number type of one lane.
+    type Scalar: Copy;
+    /// The bits of the lanes (`u64`, `u32`, or a vector of them).
+    type Bits: Copy
+        + BitAnd<Output = Self::Bits>
+        + BitOr<Output = Self::Bits>
+        + BitXor<Output = Self::Bits>
+        + Not<Output = Self::Bits>;
+    /// A comparison's outcome per lane.
+    type Mask: Copy + BitOr<Output = Self::Mask>;
+
+    /// `value` in every lane.
+    fn splat(value: Self::Scalar) -> Self;
+    /// `value` in the bits of every lane.
+    fn splat_bits(value: u64) -> Self::Bits;
+    /// `|x|`.
+    fn abs(self) -> Self;
+    /// The smaller of the two, `other` where `self` is NaN.
+    fn min(self, other: Self) -> Self;
+    /// `self < other` (false for NaN).
+    fn lt(self, other: Self) -> Self::Mask;
+    /// `!(self <= other)` (true for NaN).
+    fn not_le(self, other: Self) -> Self::Mask;
+    /// The bits of each lane.
+    fn to_bits(self) -> Self::Bits;
+    /// Each lane from its bits.
+    fn from_bits(bits: Self::Bits) -> Self;
+    /// `a - b`, wrapping.
+    fn wrapping_sub(a: Self::Bits, b: Self::Bits) -> Self::Bits;
+    /// `a + b`, wrapping.
+    fn wrapping_add(a: Self::Bits, b: Self::Bits) -> Self::Bits;
+    /// `a << shift`.
+    fn shl(a: Self::Bits, shift: u32) -> Self::Bits;
+}
+
+macro_rules! scalar_ops {
+    ($t:ty, $bits:ty) => {
+        impl TrigOps for $t {
+            type Scalar = $t;
+            type Bits = $bits;
+            type Mask = bool;
+
+            #[inline(always)]
+            fn splat(value: $t) -> Self {
+                value
+            }
+            #[inline(always)]
+            fn splat_bits(value: u64) -> $bits {
+                value as $bits
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                <$t>::abs(self)
+            }
+            #[inline(always)]
+            fn min(self, other: Self) -> Self {
+                <$t>::min(self, other)
+            }
+            #[inline(always)]
+            fn lt(self, other: Self) -> bool {
+                self < other
+            }
+            #[inline(always)]
+            fn not_le(self, other: Self) -> bool {
+                #[allow(clippy::neg_cmp_op_on_partial_ord)]
+                let outside = !(self <= other);
+                outside
+            }
+            #[inline(always)]
+            fn to_bits(self) -> $bits {
+                <$t>::to_bits(self)
+            }
+            #[inline(always)]
+            fn from_bits(bits: $bits) -> Self {
+                <$t>::from_bits(bits)
+            }
+            #[inline(always)]
+            fn wrapping_sub(a: $bits, b: $bits) -> $bits {
+                a.wrapping_sub(b)
+            }
+            #[inline(always)]
+            fn wrapping_add(a: $bits, b: $bits) -> $bits {
+                a.wrapping_add(b)
+            }
+            #[inline(always)]
+            fn shl(a: $bits, shift: u32) -> $bits {
+                a << shift
+            }
+        }
+    };
+}
+
+scalar_ops!(f64, u64);
+scalar_ops!(f32, u32);
+
+macro_rules! vector_ops {
+    ($t:ty, $scalar:ty, $bits:ty, $bits_scalar:ty) => {
+        impl TrigOps for $t {
+            type Scalar = $scalar;
+            type Bits = $bits;
+            type Mask = $t;
+
+            #[inline(always)]
+            fn splat(value: $scalar) -> Self {
+                <$t>::splat(value)
+            }
+            #[inline(always)]
+            fn splat_bits(value: u64) -> $bits {
+                <$bits>::splat(value as $bits_scalar)
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                <$t>::abs(self)
+            }
+            /// `minpd`/`minps`: the second operand where either is NaN, as
+            /// the scalar `min` gives `other` for a NaN `self`. (A NaN
+            /// `other` does not occur: the kernels pass a constant.)
+            #[inline(always)]
+            fn min(self, other: Self) -> Self {
+                <$t>::fast_min(self, other)
+            }
+            #[inline(always)]
+            fn lt(self, other: Self) -> Self {
+                self.simd_lt(other)
+            }
+            #[inline(always)]
+            fn not_le(self, other: Self) -> Self {
+                // Ordered `<=` is false for NaN; its complement is true.
+                let inside = self.simd_le(other);
+                <$t>::from_bits(!inside.to_bits())
+            }
+            #[inline(always)]
+            fn to_bits(self) -> $bits {
+                <$t>::to_bits(self)
+            }
+            #[inline(always)]
+            fn from_bits(bits: $bits) -> Self {
+                <$t>::from_bits(bits)
+            }
+            #[inline(always)]
+            fn wrapping_sub(a: $bits, b: $bits) -> $bits {
+                a - b
+            }
+            #[inline(always)]
+            fn wrapping_add(a: $bits, b: $bits) -> $bits {
+                a + b
+            }
+            #[inline(always)]
+            fn shl(a: $bits, shift: u32) -> $bits {
+                a << shift
+            }
+        }
+    };
+}
+
+vector_ops!(wide::f64x4, f64, wide::u64x4, u64);
+vector_ops!(wide::f32x8, f32, wide::u32x8, u32);
+
+#[cfg(test)]
+mod tests {
+    //! The kernels on a vector against the same kernels on one number, lane
+    //! by lane: results bit for bit, and the slow-path mask where the scalar
+    //! flag is set (NaN, infinities, far and cancelling arguments included).
+    use crate::{trig, trig_f32};
+    use robodyn_testkit::Rng;
+
+    /// Arguments for every branch of the kernels: near multiples of pi/2
+    /// (cancellation), the reduction's bounds, signed zeros, non-finite.
+    fn specials() -> [f64; 16] {
+        let half_pi = core::f64::consts::FRAC_PI_2;
+        [
+            0.0,
+            -0.0,
+            core::f64::consts::PI,
+            -half_pi,
+            3.0 * half_pi + 1e-13,
+            1024.0 * half_pi,
+            1024.0 * half_pi * (1.0 + f64::EPSILON),
+            8192.0,
+            8192.5,
+            1e7,
+            -1e300,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            5e-324,
+            core::f64::consts::FRAC_PI_4,
+        ]
+    }
+
+    #[test]
+    fn f64x4_lanes_are_the_scalar_kernel() {
+        let mut rng = Rng::new(11);
+        let specials = specials();
+        let (mut slow_lanes, mut fast_lanes) = (0, 0);
+        for round in 0..20_000 {
+            let mut x: [f64; 4] = core::array::from_fn(|_| rng.uniform(-7.0, 7.0));
+            x[round % 4] = specials[round % specials.len()];
+            let (sin, cos, slow) = trig::short_path_lanes(wide::f64x4::new(x));
+            let (sin, cos, slow) = (sin.to_array(), cos.to_array(), slow.to_array());
+            for lane in 0..4 {
+                let (mut s, mut c) = ([0.0], [0.0]);
+                let scalar_slow = trig::short_path_n(&[x[lane]], &mut s, &mut c) != 0;
+                assert_eq!(slow[lane].to_bits() != 0, scalar_slow, "slow mask of {:e}", x[lane]);
+                if scalar_slow {
+                    slow_lanes += 1;
+                    continue;
+                }
+                fast_lanes += 1;
+                assert_eq!(sin[lane].to_bits(), s[0].to_bits(), "sin {:e}", x[lane]);
+                assert_eq!(cos[lane].to_bits(), c[0].to_bits(), "cos {:e}", x[lane]);
+            }
+        }
+        assert!(slow_lanes > 5_000 && fast_lanes > 60_000, "{slow_lanes} slow, {fast_lanes} fast");
+    }
+
+    #[test]
+    fn f32x8_lanes_are_the_scalar_kernel() {
+        let mut rng = Rng::new(12);
+        let specials = specials().map(|x| x as f32);
+        let (mut slow_lanes, mut fast_lanes) = (0, 0);
+        for round in 0..20_000 {
+            let mut x: [f32; 8] = core::array::from_fn(|_| rng.uniform(-7.0, 7.0) as f32);
+            x[round % 8] = specials[round % specials.len()];
+            let (sin, cos, slow) = trig_f32::short_path(wide::f32x8::new(x));
+            let (sin, cos, slow) = (sin.to_array(), cos.to_array(), slow.to_array());
+            for lane in 0..8 {
+                let (s, c, scalar_slow) = trig_f32::short_path(x[lane]);
+                assert_eq!(slow[lane].to_bits() != 0, scalar_slow, "slow mask of {:e}", x[lane]);
+                if scalar_slow {
+                    slow_lanes += 1;
+                    continue;
+                }
+                fast_lanes += 1;
+                assert_eq!(sin[lane].to_bits(), s.to_bits(), "sin {:e}", x[lane]);
+                assert_eq!(cos[lane].to_bits(), c.to_bits(), "cos {:e}", x[lane]);
+            }
+        }
+        assert!(slow_lanes > 3_000 && fast_lanes > 150_000, "{slow_lanes} slow, {fast_lanes} fast");
+    }
+}
