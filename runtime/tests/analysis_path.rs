@@ -6,7 +6,7 @@ mod support;
 
 use core::f64::consts::PI;
 use robodyn::analysis::*;
-use robodyn::kinematics::{IkError, SphericalWristIk};
+use robodyn::kinematics::{IkError, Singularity, SingularityMeasures, SphericalWristIk};
 use robodyn::model::{Convention, JointLimits, Pose};
 use robodyn::nalgebra::{Rotation3, SVector, Vector3};
 use robodyn::trajectory::{CartesianLine, JointQuintic, ProfileSpec};
@@ -239,6 +239,105 @@ fn a_singular_sample_is_an_error_with_its_time() {
     // A NaN time is an error, not a NaN sample.
     let nan = sample_cartesian(&line, &ik, f64::NAN, &q).unwrap_err();
     assert_eq!(nan.ik_error(), Some(IkError::NonFinite));
+}
+
+/// The seed arm with its tool point at the wrist centre (`d6 = 0`), and a
+/// "line" that holds that point and turns the tool about joint 5's axis:
+/// `q5` goes from 0.3 to -0.3 rad, the other joints still, and passes the
+/// wrist singularity exactly at the midpoint (the quintic's half-way point).
+fn line_through_the_wrist_singularity() -> (Arm<6>, CartesianLine, SVector<f64, 6>) {
+    let mut joints = seed_joints();
+    joints[5].d = 0.0;
+    let base = Pose { xyz: [0.0, 0.0, 0.532], rpy: [0.0; 3] };
+    let arm = build(Convention::Standard, &joints, &base, &Pose::IDENTITY);
+    let q_start = SVector::<f64, 6>::new(0.3, 0.5, 0.4, 0.2, 0.3, 0.1);
+    let mut q_end = q_start;
+    q_end[4] = -0.3;
+    let from = arm.kinematics.forward(&q_start);
+    let to = arm.kinematics.forward(&q_end);
+    let line =
+        CartesianLine::from_isometries(&from, &to, ProfileSpec::Quintic { duration: 2.0 }).unwrap();
+    (arm, line, q_start)
+}
+
+#[test]
+fn a_path_through_a_singularity_stops_whatever_the_sample_count() {
+    let (arm, line, start) = line_through_the_wrist_singularity();
+    let ik = SphericalWristIk::new(&arm.kinematics).unwrap();
+    // With an odd count a sample falls on the midpoint, where sin q5 is
+    // within the tolerance; with an even one none does, and the branch
+    // change between two samples is the error (before, those ran through).
+    for samples in [200, 201, 2000, 2001] {
+        let mut sampler = LineSampler::new(&line, &ik, &start);
+        let mut last_t = f64::NAN;
+        let analysis = PathAnalysis::new(&arm.dynamics, arm.gravity_world).with_samples(samples);
+        let run =
+            analysis.statistics(&mut sampler, [Load::NONE], NO_LIMITS, |p| last_t = p.sample.t);
+        let error = run.expect_err("the path crosses the wrist singularity");
+        let ik_error = error.ik_error().expect("a kinematic error");
+        assert!(ik_error.is_singularity(), "{samples} samples: {error}");
+        let message = error.to_string();
+        assert!(message.contains("wrist singularity"), "{samples} samples: {message}");
+        // Where it stops: the first sample at or past the midpoint, after
+        // every sample before it.
+        let step = line.duration() / (samples - 1) as f64;
+        assert!(
+            error.t >= 1.0 - 1e-12 && error.t < 1.0 + step,
+            "{samples} samples: stopped at t = {}",
+            error.t
+        );
+        assert!((error.t - step - last_t).abs() < 1e-9, "{samples} samples: last {last_t}");
+        match ik_error {
+            IkError::BranchChange { singularity, before, after } => {
+                assert_eq!(singularity, Singularity::Wrist);
+                assert!(before > 0.0 && after < 0.0, "sin q5 from {before} to {after}");
+                assert!(message.contains("changed branch at the wrist singularity"), "{message}");
+            }
+            IkError::WristSingularity { sin_q5 } => {
+                assert!(samples % 2 == 1, "{samples} samples: no sample at the singularity");
+                assert!(sin_q5.abs() < 1e-6);
+            }
+            other => panic!("{samples} samples: {other}"),
+        }
+    }
+    // The first half alone runs (so the check is not the start against the
+    // end); and it compares consecutive samples, not the start
+    // configuration, which only picks the branch: one sample past the
+    // singularity, continuing the start, is the flipped wrist.
+    let mut sampler = LineSampler::new(&line, &ik, &start);
+    for k in 0..100 {
+        sampler.sample(0.99 * k as f64 / 99.0).expect("the first half runs");
+    }
+    let late = sample_cartesian(&line, &ik, 1.01, &start).expect("one sample past it");
+    assert!(late.q[4] < 0.0, "q5 = {}", late.q[4]);
+}
+
+#[test]
+fn a_branch_change_names_the_first_measure_that_flipped() {
+    let (arm, _, _) = line_through_the_wrist_singularity();
+    let ik = SphericalWristIk::new(&arm.kinematics).unwrap();
+    let measures = |sin_q5, sin_elbow, shoulder_distance| SingularityMeasures {
+        sin_q5,
+        sin_elbow,
+        cos_elbow: 0.5,
+        shoulder_distance,
+    };
+    let before = measures(0.2, 0.3, 0.1);
+    assert_eq!(ik.branch_change(&before, &measures(0.5, 0.9, 0.4)), None);
+    let change = |after| match ik.branch_change(&before, &after) {
+        Some(IkError::BranchChange { singularity, before, after }) => (singularity, before, after),
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(change(measures(-0.1, 0.3, 0.1)), (Singularity::Wrist, 0.2, -0.1));
+    assert_eq!(change(measures(0.2, -0.3, 0.1)), (Singularity::Elbow, 0.3, -0.3));
+    assert_eq!(change(measures(0.2, 0.3, -0.05)), (Singularity::Shoulder, 0.1, -0.05));
+    // Wrist first when several flip (a jump to another branch altogether).
+    assert_eq!(change(measures(-0.1, -0.3, -0.05)).0, Singularity::Wrist);
+    let message =
+        IkError::BranchChange { singularity: Singularity::Shoulder, before: 0.1, after: -0.05 }
+            .to_string();
+    assert!(message.contains("shoulder singularity"), "{message}");
+    assert!(message.contains("from 1.00e2 mm to -5.00e1 mm"), "{message}");
 }
 
 #[test]

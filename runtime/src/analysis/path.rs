@@ -5,7 +5,9 @@
 
 use super::load::{ToolMotion, ToolState};
 use crate::kinematics::inverse::NearSolution;
-use crate::kinematics::{IkError, SphericalWristIk, ToolKinematics, WristSplit};
+use crate::kinematics::{
+    IkError, SingularityMeasures, SphericalWristIk, ToolKinematics, WristSplit,
+};
 use crate::trajectory::{CartesianLine, JointTrajectory};
 use core::fmt;
 use nalgebra::{Rotation3, SVector, Vector3, Vector6};
@@ -179,6 +181,21 @@ impl<'a> CartesianSampler<'a> {
         t: f64,
         previous_q: &SVector<f64, 6>,
     ) -> Result<(JointSample<6>, ToolState<6>), PathError> {
+        self.sample_after(line, t, previous_q, &mut None)
+    }
+
+    /// As [`CartesianSampler::sample`], continuing a previous *sample* of the
+    /// path whose singularity measures are in `measures`: also an error
+    /// ([`IkError::BranchChange`]) when the arm changed branch since
+    /// then. On success `measures` holds this sample's, for the next one.
+    /// (`None`: no previous sample, `previous_q` only picks the branch.)
+    pub fn sample_after(
+        &self,
+        line: &CartesianLine,
+        t: f64,
+        previous_q: &SVector<f64, 6>,
+        measures: &mut Option<SingularityMeasures>,
+    ) -> Result<(JointSample<6>, ToolState<6>), PathError> {
         let c = line.sample(t);
         let fail = |e: IkError| PathError {
             t,
@@ -194,7 +211,12 @@ impl<'a> CartesianSampler<'a> {
         self.ik.solve_near_frame(&target, previous_q, &mut solution).map_err(fail)?;
         let q = solution.q;
         // Closed form: for this structure J is singular exactly at these.
-        if let Some(e) = self.ik.singularity(&q) {
+        let now = self.ik.measures(&q);
+        if let Some(e) = self.ik.singularity_of(&now) {
+            return Err(fail(e));
+        }
+        // And between two samples, wherever they fall.
+        if let Some(e) = measures.as_ref().and_then(|before| self.ik.branch_change(before, &now)) {
             return Err(fail(e));
         }
         let v = &c.velocity;
@@ -216,6 +238,7 @@ impl<'a> CartesianSampler<'a> {
         let qd = split.solve(&xd).ok_or_else(singular)?;
         let qdd =
             split.solve(&(xdd - frames.bias_acceleration(bodies, &qd))).ok_or_else(singular)?;
+        *measures = Some(now);
         // One expression, built where the caller receives it (a named
         // `ToolState` first was one more copy of it per sample).
         Ok((
@@ -248,17 +271,31 @@ pub trait PathSampler<const N: usize> {
 /// A Cartesian line through closed-form inverse kinematics
 /// ([`CartesianSampler`]), each sample continuing the previous one from a
 /// start configuration that picks the branch (shoulder, elbow, wrist).
+///
+/// A sample on a singular configuration is an error, and so is a sample
+/// whose branch is not the previous sample's ([`IkError::BranchChange`]):
+/// the path crossed a singularity between the two, or the joints jumped to
+/// another branch, so the verdict does not depend on whether a sample falls
+/// near the singular point.
 #[derive(Clone, Copy, Debug)]
 pub struct LineSampler<'a> {
     sampler: CartesianSampler<'a>,
     line: &'a CartesianLine,
     previous: SVector<f64, 6>,
+    /// the previous sample's singularity measures (`None` before the first:
+    /// `start` only picks the branch)
+    previous_measures: Option<SingularityMeasures>,
 }
 
 impl<'a> LineSampler<'a> {
     /// `line` for the arm `ik` solves, from the branch nearest to `start`.
     pub fn new(line: &'a CartesianLine, ik: &'a SphericalWristIk, start: &SVector<f64, 6>) -> Self {
-        LineSampler { sampler: CartesianSampler::new(ik), line, previous: *start }
+        LineSampler {
+            sampler: CartesianSampler::new(ik),
+            line,
+            previous: *start,
+            previous_measures: None,
+        }
     }
 }
 
@@ -270,7 +307,8 @@ impl PathSampler<6> for LineSampler<'_> {
     fn sample(&mut self, t: f64) -> Result<(JointSample<6>, ToolState<6>), PathError> {
         // The result as it came (no unpacking and repacking: a copy of some
         // 600 bytes per sample).
-        let sampled = self.sampler.sample(self.line, t, &self.previous);
+        let sampled =
+            self.sampler.sample_after(self.line, t, &self.previous, &mut self.previous_measures);
         if let Ok((sample, _)) = &sampled {
             self.previous = sample.q;
         }

@@ -97,6 +97,27 @@ impl fmt::Display for Unsupported {
     }
 }
 
+/// The singular configurations of a 6R arm with a spherical wrist.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Singularity {
+    /// axes 4 and 6 aligned (`sin q5 = 0`)
+    Wrist,
+    /// the arm fully stretched or folded (the elbow's sine 0)
+    Elbow,
+    /// the wrist centre on the plane through axis 1 parallel to axis 2
+    Shoulder,
+}
+
+impl fmt::Display for Singularity {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Singularity::Wrist => "wrist",
+            Singularity::Elbow => "elbow",
+            Singularity::Shoulder => "shoulder",
+        })
+    }
+}
+
 /// An inverse-kinematics or joint-rate failure. Lengths are in m, the
 /// messages print mm. The caller (a path sampler) adds the sample time.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -145,6 +166,23 @@ pub enum IkError {
         /// wrist centre to that plane, m
         distance: f64,
     },
+    /// between the previous sample of a path and this one the solution
+    /// changed branch ([`super::Branch`]): the sign of `sin q5`, of the
+    /// elbow's sine or of the shoulder distance flipped. A continuous joint
+    /// path does that only through that singularity, where the joint rates
+    /// are unbounded; otherwise the joints jumped to another branch near it.
+    /// Either way the path cannot be followed there, and this is reported
+    /// wherever the samples fall, so that a path's verdict does not depend
+    /// on its sample count.
+    BranchChange {
+        /// the first measure that flipped: wrist, then elbow, then shoulder
+        singularity: Singularity,
+        /// its value at the previous sample ([`super::SingularityMeasures`]:
+        /// `sin_q5`, `sin_elbow`, or `shoulder_distance` in m)
+        before: f64,
+        /// the same at this sample, of the other sign
+        after: f64,
+    },
     /// the Jacobian is singular (or too badly conditioned to invert)
     SingularJacobian {
         /// smallest singular value of `J`
@@ -186,6 +224,7 @@ impl IkError {
             IkError::WristSingularity { .. }
                 | IkError::ElbowSingularity { .. }
                 | IkError::ShoulderSingularity { .. }
+                | IkError::BranchChange { .. }
                 | IkError::SingularJacobian { .. }
         )
     }
@@ -246,6 +285,23 @@ impl fmt::Display for IkError {
                  parallel to axis 2, joint rates unbounded",
                 mm(distance)
             ),
+            IkError::BranchChange { singularity, before, after } => {
+                let (measure, before, after, unit) = match singularity {
+                    Singularity::Wrist => ("sin q5", before, after, ""),
+                    Singularity::Elbow => ("the sine of the elbow angle", before, after, ""),
+                    Singularity::Shoulder => {
+                        let measure = "the wrist centre's distance from the plane through axis 1 \
+                                       parallel to axis 2";
+                        (measure, mm(before), mm(after), " mm")
+                    }
+                };
+                write!(
+                    f,
+                    "the arm changed branch at the {singularity} singularity since the previous \
+                     sample ({measure} from {before:.2e}{unit} to {after:.2e}{unit}): the path \
+                     crosses it, or the joints jump, and joint rates are unbounded there"
+                )
+            }
             IkError::SingularJacobian { smallest_singular_value, condition } => write!(
                 f,
                 "singular Jacobian: smallest singular value {smallest_singular_value:.2e}, \

@@ -25,7 +25,7 @@ mod forward;
 pub mod inverse;
 mod rates;
 
-pub use error::{IkError, Unsupported};
+pub use error::{IkError, Singularity, Unsupported};
 pub use forward::{Kinematics, DEFAULT_SINGULARITY_TOLERANCE};
 pub use inverse::{Branch, IkSolutions, SingularityMeasures, SphericalWristIk, VERIFY_TOLERANCE};
 pub(crate) use rates::WristSplit;

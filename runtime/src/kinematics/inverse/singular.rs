@@ -5,7 +5,7 @@
 use super::structure::sign;
 use super::{Branch, SphericalWristIk};
 use crate::all_finite;
-use crate::kinematics::error::IkError;
+use crate::kinematics::error::{IkError, Singularity};
 use nalgebra::{SVector, Vector6};
 
 /// How close a configuration is to each singularity of the structure.
@@ -56,7 +56,11 @@ impl SphericalWristIk {
     /// the error the joint-rate functions return; wrist first, then elbow, then
     /// shoulder.
     pub fn singularity(&self, q: &SVector<f64, 6>) -> Option<IkError> {
-        let m = self.measures(q);
+        self.singularity_of(&self.measures(q))
+    }
+
+    /// [`SphericalWristIk::singularity`] from the measures of a configuration.
+    pub fn singularity_of(&self, m: &SingularityMeasures) -> Option<IkError> {
         if below(m.sin_q5, self.tolerance) {
             Some(IkError::WristSingularity { sin_q5: m.sin_q5 })
         } else if below(m.sin_elbow, self.tolerance) {
@@ -66,6 +70,29 @@ impl SphericalWristIk {
         } else {
             None
         }
+    }
+
+    /// Whether a path changed branch ([`SphericalWristIk::branch_of`])
+    /// between two of its configurations (their measures, `before` and
+    /// `after`): [`IkError::BranchChange`] naming the first measure that
+    /// flipped, wrist, then elbow, then shoulder. A continuous path changes
+    /// branch only through a singularity, and a jump to another branch is
+    /// no motion either, so this catches both between two samples, however
+    /// they are spaced.
+    pub fn branch_change(
+        &self,
+        before: &SingularityMeasures,
+        after: &SingularityMeasures,
+    ) -> Option<IkError> {
+        let flipped = |b: f64, a: f64| (b < 0.0) != (a < 0.0);
+        let pairs = [
+            (Singularity::Wrist, before.sin_q5, after.sin_q5),
+            (Singularity::Elbow, before.sin_elbow, after.sin_elbow),
+            (Singularity::Shoulder, before.shoulder_distance, after.shoulder_distance),
+        ];
+        pairs.into_iter().find(|&(_, b, a)| flipped(b, a)).map(|(singularity, before, after)| {
+            IkError::BranchChange { singularity, before, after }
+        })
     }
 
     /// [`IkError::NonFinite`] for a non-finite `q`, else the singularity it
