@@ -122,17 +122,28 @@ pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
 /// the slow path: its results are not to be used, and every other lane's
 /// are [`sin_cos`]'s ([`slow_lanes_n`] mends the first kind and keeps the
 /// second). SIMD lanes ([`crate::lanes`]) run the same on each angle's
-/// vector ([`short_path_lanes`]), then [`slow_lanes_n`] on the angles that
+/// vector ([`short_path`]), then [`slow_lanes_n`] on the angles that
 /// reported a slow lane.
 #[inline(always)]
 pub fn short_path_n<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut [f64; N]) -> u64 {
     let mut slow = 0u64;
     for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
-        let (hi, lo, quadrant, needs_slow_path) = short_reduction(x);
+        let needs_slow_path;
+        (*s, *c, needs_slow_path) = short_path(x);
         slow |= u64::from(needs_slow_path);
-        (*s, *c) = finish(hi, lo, quadrant);
     }
     slow
+}
+
+/// [`short_path_n`] of one number or of a SIMD vector of them: `(sin, cos,
+/// slow)`, `slow` (a mask for lanes) set where the angle needs the slow
+/// path (its `sin` and `cos` are not to be used: [`slow_lanes_n`] mends
+/// them).
+#[inline(always)]
+pub fn short_path<T: TrigOps<Scalar = f64>>(x: T) -> (T, T, T::Mask) {
+    let (hi, lo, quadrant, slow) = short_reduction(x);
+    let (sin, cos) = finish(hi, lo, quadrant);
+    (sin, cos, slow)
 }
 
 /// After [`short_path_n`] reported a slow lane: the slow path for the lanes
@@ -239,16 +250,6 @@ fn kernel_cos<T: TrigOps<Scalar = f64>>(x: T, y: T) -> T {
     let hz = c(0.5) * z;
     let w = c(1.0) - hz;
     w + (((c(1.0) - w) - hz) + (z * r - x * y))
-}
-
-/// [`short_path_n`] of one SIMD vector of angles: `(sin, cos, slow)`,
-/// `slow` a mask of the lanes that need the slow path (their `sin` and
-/// `cos` are not to be used: [`slow_lanes_n`] mends them).
-#[inline(always)]
-pub fn short_path_lanes(x: wide::f64x4) -> (wide::f64x4, wide::f64x4, wide::f64x4) {
-    let (hi, lo, quadrant, slow) = short_reduction(x);
-    let (sin, cos) = finish(hi, lo, quadrant);
-    (sin, cos, slow)
 }
 
 #[cfg(test)]

@@ -50,12 +50,37 @@ pub trait TrigOps: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output =
     fn shl(a: Self::Bits, shift: u32) -> Self::Bits;
 }
 
+/// The methods both kinds of [`TrigOps`] take from the type's own of the
+/// same name.
+macro_rules! own_methods {
+    ($t:ty, $bits:ty) => {
+        #[inline(always)]
+        fn abs(self) -> Self {
+            <$t>::abs(self)
+        }
+        #[inline(always)]
+        fn to_bits(self) -> $bits {
+            <$t>::to_bits(self)
+        }
+        #[inline(always)]
+        fn from_bits(bits: $bits) -> Self {
+            <$t>::from_bits(bits)
+        }
+        #[inline(always)]
+        fn shl(a: $bits, shift: u32) -> $bits {
+            a << shift
+        }
+    };
+}
+
 macro_rules! scalar_ops {
     ($t:ty, $bits:ty) => {
         impl TrigOps for $t {
             type Scalar = $t;
             type Bits = $bits;
             type Mask = bool;
+
+            own_methods!($t, $bits);
 
             #[inline(always)]
             fn splat(value: $t) -> Self {
@@ -64,10 +89,6 @@ macro_rules! scalar_ops {
             #[inline(always)]
             fn splat_bits(value: u64) -> $bits {
                 value as $bits
-            }
-            #[inline(always)]
-            fn abs(self) -> Self {
-                <$t>::abs(self)
             }
             #[inline(always)]
             fn min(self, other: Self) -> Self {
@@ -84,24 +105,12 @@ macro_rules! scalar_ops {
                 outside
             }
             #[inline(always)]
-            fn to_bits(self) -> $bits {
-                <$t>::to_bits(self)
-            }
-            #[inline(always)]
-            fn from_bits(bits: $bits) -> Self {
-                <$t>::from_bits(bits)
-            }
-            #[inline(always)]
             fn wrapping_sub(a: $bits, b: $bits) -> $bits {
                 a.wrapping_sub(b)
             }
             #[inline(always)]
             fn wrapping_add(a: $bits, b: $bits) -> $bits {
                 a.wrapping_add(b)
-            }
-            #[inline(always)]
-            fn shl(a: $bits, shift: u32) -> $bits {
-                a << shift
             }
         }
     };
@@ -117,6 +126,8 @@ macro_rules! vector_ops {
             type Bits = $bits;
             type Mask = $t;
 
+            own_methods!($t, $bits);
+
             #[inline(always)]
             fn splat(value: $scalar) -> Self {
                 <$t>::splat(value)
@@ -124,10 +135,6 @@ macro_rules! vector_ops {
             #[inline(always)]
             fn splat_bits(value: u64) -> $bits {
                 <$bits>::splat(value as $bits_scalar)
-            }
-            #[inline(always)]
-            fn abs(self) -> Self {
-                <$t>::abs(self)
             }
             /// `minpd`/`minps`: the second operand where either is NaN, as
             /// the scalar `min` gives `other` for a NaN `self`. (A NaN
@@ -147,24 +154,12 @@ macro_rules! vector_ops {
                 <$t>::from_bits(!inside.to_bits())
             }
             #[inline(always)]
-            fn to_bits(self) -> $bits {
-                <$t>::to_bits(self)
-            }
-            #[inline(always)]
-            fn from_bits(bits: $bits) -> Self {
-                <$t>::from_bits(bits)
-            }
-            #[inline(always)]
             fn wrapping_sub(a: $bits, b: $bits) -> $bits {
                 a - b
             }
             #[inline(always)]
             fn wrapping_add(a: $bits, b: $bits) -> $bits {
                 a + b
-            }
-            #[inline(always)]
-            fn shl(a: $bits, shift: u32) -> $bits {
-                a << shift
             }
         }
     };
@@ -205,54 +200,62 @@ mod tests {
         ]
     }
 
-    #[test]
-    fn f64x4_lanes_are_the_scalar_kernel() {
-        let mut rng = Rng::new(11);
-        let specials = specials();
-        let (mut slow_lanes, mut fast_lanes) = (0, 0);
-        for round in 0..20_000 {
-            let mut x: [f64; 4] = core::array::from_fn(|_| rng.uniform(-7.0, 7.0));
-            x[round % 4] = specials[round % specials.len()];
-            let (sin, cos, slow) = trig::short_path_lanes(wide::f64x4::new(x));
-            let (sin, cos, slow) = (sin.to_array(), cos.to_array(), slow.to_array());
-            for lane in 0..4 {
-                let (mut s, mut c) = ([0.0], [0.0]);
-                let scalar_slow = trig::short_path_n(&[x[lane]], &mut s, &mut c) != 0;
-                assert_eq!(slow[lane].to_bits() != 0, scalar_slow, "slow mask of {:e}", x[lane]);
-                if scalar_slow {
-                    slow_lanes += 1;
-                    continue;
+    /// One test: `$vector`'s `$short_path` against the scalar one, lane by
+    /// lane, over 20,000 random vectors with a special value in one lane
+    /// each; at least `$slow` lanes must take the slow path and `$fast` not.
+    macro_rules! lanes_are_the_scalar_kernel {
+        ($test:ident, $vector:ty, $scalar:ty, $lanes:literal, $short_path:path, $seed:literal,
+         $slow:literal, $fast:literal) => {
+            #[test]
+            fn $test() {
+                let mut rng = Rng::new($seed);
+                let specials = specials().map(|x| x as $scalar);
+                let (mut slow_lanes, mut fast_lanes) = (0, 0);
+                for round in 0..20_000 {
+                    let mut x: [$scalar; $lanes] =
+                        core::array::from_fn(|_| rng.uniform(-7.0, 7.0) as $scalar);
+                    x[round % $lanes] = specials[round % specials.len()];
+                    let (sin, cos, slow) = $short_path(<$vector>::new(x));
+                    let (sin, cos, slow) = (sin.to_array(), cos.to_array(), slow.to_array());
+                    for lane in 0..$lanes {
+                        let (s, c, scalar_slow) = $short_path(x[lane]);
+                        let mask = slow[lane].to_bits() != 0;
+                        assert_eq!(mask, scalar_slow, "slow mask of {:e}", x[lane]);
+                        if scalar_slow {
+                            slow_lanes += 1;
+                            continue;
+                        }
+                        fast_lanes += 1;
+                        assert_eq!(sin[lane].to_bits(), s.to_bits(), "sin {:e}", x[lane]);
+                        assert_eq!(cos[lane].to_bits(), c.to_bits(), "cos {:e}", x[lane]);
+                    }
                 }
-                fast_lanes += 1;
-                assert_eq!(sin[lane].to_bits(), s[0].to_bits(), "sin {:e}", x[lane]);
-                assert_eq!(cos[lane].to_bits(), c[0].to_bits(), "cos {:e}", x[lane]);
+                assert!(
+                    slow_lanes > $slow && fast_lanes > $fast,
+                    "{slow_lanes} slow, {fast_lanes} fast"
+                );
             }
-        }
-        assert!(slow_lanes > 5_000 && fast_lanes > 60_000, "{slow_lanes} slow, {fast_lanes} fast");
+        };
     }
 
-    #[test]
-    fn f32x8_lanes_are_the_scalar_kernel() {
-        let mut rng = Rng::new(12);
-        let specials = specials().map(|x| x as f32);
-        let (mut slow_lanes, mut fast_lanes) = (0, 0);
-        for round in 0..20_000 {
-            let mut x: [f32; 8] = core::array::from_fn(|_| rng.uniform(-7.0, 7.0) as f32);
-            x[round % 8] = specials[round % specials.len()];
-            let (sin, cos, slow) = trig_f32::short_path(wide::f32x8::new(x));
-            let (sin, cos, slow) = (sin.to_array(), cos.to_array(), slow.to_array());
-            for lane in 0..8 {
-                let (s, c, scalar_slow) = trig_f32::short_path(x[lane]);
-                assert_eq!(slow[lane].to_bits() != 0, scalar_slow, "slow mask of {:e}", x[lane]);
-                if scalar_slow {
-                    slow_lanes += 1;
-                    continue;
-                }
-                fast_lanes += 1;
-                assert_eq!(sin[lane].to_bits(), s.to_bits(), "sin {:e}", x[lane]);
-                assert_eq!(cos[lane].to_bits(), c.to_bits(), "cos {:e}", x[lane]);
-            }
-        }
-        assert!(slow_lanes > 3_000 && fast_lanes > 150_000, "{slow_lanes} slow, {fast_lanes} fast");
-    }
+    lanes_are_the_scalar_kernel!(
+        f64x4_lanes_are_the_scalar_kernel,
+        wide::f64x4,
+        f64,
+        4,
+        trig::short_path,
+        11,
+        5_000,
+        60_000
+    );
+    lanes_are_the_scalar_kernel!(
+        f32x8_lanes_are_the_scalar_kernel,
+        wide::f32x8,
+        f32,
+        8,
+        trig_f32::short_path,
+        12,
+        3_000,
+        150_000
+    );
 }

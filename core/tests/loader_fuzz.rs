@@ -184,7 +184,7 @@ fn large_inputs_stay_fast() {
         text
     };
     let most = robodyn_core::model::MAX_JOINTS;
-    let r = Robot::from_yaml_str(&joints(most), NAME).unwrap();
+    let r = Robot::from_yaml_str(&joints(most), NAME).expect("MAX_JOINTS joints load");
     assert_eq!(r.dof(), most);
     assert_eq!(r.joint_names[most - 1], format!("j{}", most - 1));
     let mut text = joints(n);

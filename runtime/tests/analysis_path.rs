@@ -255,15 +255,15 @@ fn line_through_the_wrist_singularity() -> (Arm<6>, CartesianLine, SVector<f64, 
     q_end[4] = -0.3;
     let from = arm.kinematics.forward(&q_start);
     let to = arm.kinematics.forward(&q_end);
-    let line =
-        CartesianLine::from_isometries(&from, &to, ProfileSpec::Quintic { duration: 2.0 }).unwrap();
+    let line = CartesianLine::from_isometries(&from, &to, ProfileSpec::Quintic { duration: 2.0 })
+        .expect("a line holding the wrist centre");
     (arm, line, q_start)
 }
 
 #[test]
 fn a_path_through_a_singularity_stops_whatever_the_sample_count() {
     let (arm, line, start) = line_through_the_wrist_singularity();
-    let ik = SphericalWristIk::new(&arm.kinematics).unwrap();
+    let ik = SphericalWristIk::new(&arm.kinematics).expect("a spherical wrist");
     // With an odd count a sample falls on the midpoint, where sin q5 is
     // within the tolerance; with an even one none does, and the branch
     // change between two samples is the error (before, those ran through).
@@ -315,7 +315,7 @@ fn a_path_through_a_singularity_stops_whatever_the_sample_count() {
 #[test]
 fn a_branch_change_names_the_first_measure_that_flipped() {
     let (arm, _, _) = line_through_the_wrist_singularity();
-    let ik = SphericalWristIk::new(&arm.kinematics).unwrap();
+    let ik = SphericalWristIk::new(&arm.kinematics).expect("a spherical wrist");
     let measures = |sin_q5, sin_elbow, shoulder_distance| SingularityMeasures {
         sin_q5,
         sin_elbow,

@@ -48,8 +48,8 @@
 //! does not exist (or a tool not rigidly attached to the tip), a chain with
 //! no movable joint or more than [`MAX_JOINTS`](crate::model::MAX_JOINTS),
 //! a second `inertial`, `mass` or `inertia`, zero axes and axes whose
-//! length is off 1 by more than 1e-6, negative masses, negative damping, friction, velocity or effort,
-//! `lower > upper`, inertias that are not physically possible (the YAML
+//! length is off 1 by more than 1e-6, negative masses, negative damping,
+//! friction, velocity or effort, `lower > upper`, inertias that are not physically possible (the YAML
 //! loader's checks and messages; [`UrdfOptions::accept_nonphysical_inertia`]
 //! turns them into warnings), numbers that are not finite, missing required
 //! attributes, xacro macros (run `xacro` first), DTDs and malformed XML.
