@@ -16,6 +16,10 @@
 //! every state, where the `f64` `sin_cos` of that angle takes its slow path.
 //! `sin_cos_4` and `sin_cos_5` time `sin_cos_n` of that many joint angles
 //! alone: the floor under a batched pass of a function that takes them.
+//! `storing f64 results alone` and `storing f32 results alone` write a
+//! value computed beforehand into a pool of the function's results: the
+//! floor that the memory sets under any variant that writes its results
+//! (a 6 x 6 `f64` mass matrix is 288 bytes a state).
 //! After the run a table gives ns per state (median of 60 passes) and each
 //! variant's speed-up over the generated code called once per `f64` state,
 //! from passes that alternate between the variants (so both sides of a
@@ -25,6 +29,10 @@
 mod common;
 
 use common::{states, PandaMdh, Puma560, POOL};
+
+/// States of the `results in cache` variants: 256 PUMA 560 mass matrices
+/// are 72 KB in `f64`, within this host's 512 KB L2 with their inputs.
+const CACHED: usize = 256;
 use criterion::Criterion;
 use robodyn::batch::Batch;
 use robodyn::lanes::{F32x8, F64x4};
@@ -67,6 +75,42 @@ where
                     *out = Dynamics::<N, f64>::$function(robot, &s.q);
                 }
                 black_box(&out);
+            }) as Box<dyn FnMut()>
+        }};
+    }
+    // The memory floor of a function whose results fill `out` (one `f64`
+    // or `f32` result per state of the pool): the same stores, of a value
+    // computed beforehand. Between its passes every other variant writes
+    // its own pool of results, so these stores, like theirs, go to lines
+    // that have left the cache.
+    macro_rules! stores_alone {
+        ($value:expr) => {{
+            let value = $value;
+            let mut out = vec![value; POOL];
+            Box::new(move || {
+                for out in out.iter_mut() {
+                    *out = black_box(value);
+                }
+                black_box(&out);
+            }) as Box<dyn FnMut()>
+        }};
+    }
+    // A batch on the first `CACHED` states of the pool, `POOL / CACHED`
+    // times a pass: the same number of states as the other variants, with
+    // inputs and results that stay in the cache.
+    let first = |v: &[SVector<f64, N>]| v[..CACHED].to_vec();
+    let cached = (first(&q), first(&qd), first(&qdd));
+    let cached32 = (narrow(&cached.0), narrow(&cached.1), narrow(&cached.2));
+    macro_rules! in_cache {
+        (|$q:ident, $qd:ident, $qdd:ident, $out:ident| $call:expr, $zero:expr, $states:expr $(,)?) => {{
+            let ($q, $qd, $qdd) = $states;
+            let mut $out = vec![$zero; CACHED];
+            Box::new(move || {
+                for _ in 0..POOL / CACHED {
+                    let ($q, $qd, $qdd, $out) = (&$q, &$qd, &$qdd, &mut $out);
+                    $call.ok();
+                    black_box(&$out);
+                }
             }) as Box<dyn FnMut()>
         }};
     }
@@ -140,6 +184,22 @@ where
                     black_box(&tau32);
                 }),
             ),
+            (
+                "generated F64x4, results in cache",
+                in_cache!(
+                    |q, qd, qdd, out| Batch::<F64x4>::inverse_dynamics(generated, q, qd, qdd, out),
+                    SVector::<f64, N>::zeros(),
+                    cached,
+                ),
+            ),
+            (
+                "generated F32x8, results in cache",
+                in_cache!(
+                    |q, qd, qdd, out| Batch::<F32x8>::inverse_dynamics(generated, q, qd, qdd, out),
+                    SVector::<f32, N>::zeros(),
+                    cached32,
+                ),
+            ),
             ("generic F64x4", {
                 let mut out = vec![SVector::<f64, N>::zeros(); POOL];
                 Box::new(move || {
@@ -156,6 +216,8 @@ where
                     black_box(&out);
                 })
             }),
+            ("storing f64 results alone", stores_alone!(SVector::<f64, N>::repeat(1.5))),
+            ("storing f32 results alone", stores_alone!(SVector::<f32, N>::repeat(1.5))),
         ],
         "mass_matrix" => vec![
             ("generated f64, one state per call", single!(generated, mass_matrix)),
@@ -173,6 +235,22 @@ where
                     black_box(&m32);
                 }),
             ),
+            (
+                "generated F64x4, results in cache",
+                in_cache!(
+                    |q, _qd, _qdd, out| Batch::<F64x4>::mass_matrix(generated, q, out),
+                    SMatrix::<f64, N, N>::zeros(),
+                    cached,
+                ),
+            ),
+            (
+                "generated F32x8, results in cache",
+                in_cache!(
+                    |q, _qd, _qdd, out| Batch::<F32x8>::mass_matrix(generated, q, out),
+                    SMatrix::<f32, N, N>::zeros(),
+                    cached32,
+                ),
+            ),
             ("generic F64x4", {
                 let mut out = vec![SMatrix::<f64, N, N>::zeros(); POOL];
                 Box::new(move || {
@@ -181,6 +259,8 @@ where
                 })
             }),
             ("generic f64, one state per call", single!(generic, mass_matrix)),
+            ("storing f64 results alone", stores_alone!(SMatrix::<f64, N, N>::repeat(1.5))),
+            ("storing f32 results alone", stores_alone!(SMatrix::<f32, N, N>::repeat(1.5))),
         ],
         _ => vec![
             ("generated f64, one state per call", single!(generated, gravity)),
@@ -198,6 +278,22 @@ where
                     black_box(&tau32);
                 }),
             ),
+            (
+                "generated F64x4, results in cache",
+                in_cache!(
+                    |q, _qd, _qdd, out| Batch::<F64x4>::gravity(generated, q, out),
+                    SVector::<f64, N>::zeros(),
+                    cached,
+                ),
+            ),
+            (
+                "generated F32x8, results in cache",
+                in_cache!(
+                    |q, _qd, _qdd, out| Batch::<F32x8>::gravity(generated, q, out),
+                    SVector::<f32, N>::zeros(),
+                    cached32,
+                ),
+            ),
             ("generic F64x4", {
                 let mut out = vec![SVector::<f64, N>::zeros(); POOL];
                 Box::new(move || {
@@ -206,6 +302,8 @@ where
                 })
             }),
             ("generic f64, one state per call", single!(generic, gravity)),
+            ("storing f64 results alone", stores_alone!(SVector::<f64, N>::repeat(1.5))),
+            ("storing f32 results alone", stores_alone!(SVector::<f32, N>::repeat(1.5))),
         ],
     }
 }
