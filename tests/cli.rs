@@ -269,9 +269,29 @@ fn eval_names_a_singular_mass_matrix() {
     let (code, out, err) = robodyn(&["check", robot.to_str().expect("utf-8")]);
     assert_eq!(code, 0, "{err}");
     assert!(
-        out.contains("warning: the mass matrix is singular at q = 0: joint 2 (elbow)"),
+        out.contains(
+            "warning: the mass matrix is singular at q = 0 (joint 2 (elbow) moves no mass"
+        ),
         "{out}"
     );
+    // A joint that moves mass, but only what a later joint on its axis
+    // moves back: named for that, not for moving no mass.
+    let coaxial = temp_file(
+        "coaxial.yaml",
+        "name: coaxial\njoints:\n  - {a: 0, alpha: 0, link: {mass: 0}}\n  - {a: 0.3, link: \
+         {mass: 1, com: [0.15, 0, 0]}}\n",
+    );
+    let (code, out, err) = robodyn(&["check", coaxial.to_str().expect("utf-8")]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains(
+            "singular at q = 0 (joint 1 (joint1) moves only what the joints after it can move back"
+        ),
+        "{out}"
+    );
+    let (code, _, err) = robodyn(&["generate", coaxial.to_str().expect("utf-8")]);
+    assert_eq!(code, 1);
+    assert!(err.contains("give that joint's motor an inertia"), "{err}");
     let (code, out, err) = robodyn(&["check", "robots/planar2.yaml"]);
     assert_eq!(code, 0, "{err}");
     assert!(!out.contains("singular"), "{out}");

@@ -49,7 +49,7 @@ use robodyn_core::body::BodyChain;
 use robodyn_core::loader::urdf;
 pub use robodyn_core::loader::urdf::UrdfOptions;
 use robodyn_core::loader::RobotFormat;
-use robodyn_core::{LoadError, Robot};
+use robodyn_core::{LoadError, MassMatrixDefect, Robot};
 use stats::OpCounts;
 use std::path::Path;
 use trace::{trace_function, Traced};
@@ -65,8 +65,8 @@ pub enum GenerateError {
     Load(LoadError),
     /// a generated function would need a constant that is not a finite
     /// number: forward dynamics and `M⁻¹` of a singular mass matrix (a
-    /// joint that moves no mass and no motor inertia), or values too large
-    /// for `f64`
+    /// joint that moves no mass and no motor inertia, or only what the
+    /// joints after it can move back), or values too large for `f64`
     NotFinite {
         /// the robot's name
         robot: String,
@@ -74,8 +74,8 @@ pub enum GenerateError {
         source: String,
         /// the function: `forward_dynamics`, `mass_matrix_inverse`, ...
         function: &'static str,
-        /// the joint (1-based) and its name, when `M(q = 0)` is singular there
-        singular_joint: Option<(usize, String)>,
+        /// the joint that makes `M(q = 0)` singular, when one does
+        singular_joint: Option<SingularJoint>,
     },
     /// more joints than [`MAX_GENERATED_JOINTS`]
     TooManyJoints {
@@ -88,6 +88,18 @@ pub enum GenerateError {
     },
     /// the generated text did not parse as Rust (a bug in the generator)
     Internal(String),
+}
+
+/// The joint of [`GenerateError::NotFinite`] that makes the mass matrix
+/// singular.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SingularJoint {
+    /// 1-based
+    pub joint: usize,
+    /// as the robot file names it
+    pub name: String,
+    /// what is wrong with it
+    pub defect: MassMatrixDefect,
 }
 
 /// The most joints code is generated for. The generated derivatives grow as
@@ -103,11 +115,12 @@ impl std::fmt::Display for GenerateError {
             GenerateError::NotFinite { robot, source, function, singular_joint } => {
                 write!(f, "{source}: cannot generate `{function}` of `{robot}`: ")?;
                 match singular_joint {
-                    Some((joint, name)) => write!(
+                    Some(SingularJoint { joint, name, defect }) => write!(
                         f,
-                        "its mass matrix is singular (at q = 0 joint {joint} ({name}) moves no \
-                         mass and no motor inertia), so forward dynamics and M⁻¹ do not exist; \
-                         give that joint's link a mass or its motor an inertia"
+                        "its mass matrix is singular (at q = 0 joint {joint} ({name}) {}), so \
+                         forward dynamics and M⁻¹ do not exist; {}",
+                        defect.what_the_joint_does(),
+                        defect.remedy()
                     ),
                     None => write!(
                         f,
@@ -195,9 +208,12 @@ impl GeneratedRobot {
             .map(|spec| {
                 let traced = trace_function(&chain, spec.traced);
                 if has_non_finite_constant(&traced) {
-                    let singular_joint = robodyn_core::DynamicNewtonEuler::new(robot)
-                        .singular_joint()
-                        .map(|j| (j + 1, robot.joint_names.get(j).cloned().unwrap_or_default()));
+                    let defect = robodyn_core::DynamicNewtonEuler::new(robot).mass_matrix_defect();
+                    let singular_joint = defect.and_then(|defect| {
+                        let joint = defect.joint()?;
+                        let name = robot.joint_names.get(joint).cloned().unwrap_or_default();
+                        Some(SingularJoint { joint: joint + 1, name, defect })
+                    });
                     return Err(GenerateError::NotFinite {
                         robot: robot.name.clone(),
                         source: source.to_string(),

@@ -360,31 +360,36 @@ impl DynamicNewtonEuler {
     /// too large for `f64`: no joint is to blame), or singular at the first
     /// pivot of its factorisation ([`crate::ldlt`], from the last joint to
     /// the first) that is not positive relative to `M`'s largest diagonal
-    /// entry, a joint that moves no mass and no motor inertia there.
-    /// Forward dynamics and `M⁻¹` do not exist for such a robot.
+    /// entry. That joint's pivot is its inertia with the joints after it
+    /// free: zero when it moves no mass and no motor inertia at all (its
+    /// own diagonal entry is zero too), or when the joints after it can
+    /// move back whatever it moves (a later joint on its axis with nothing
+    /// massive between them). Forward dynamics and `M⁻¹` do not exist for
+    /// such a robot.
     pub fn mass_matrix_defect(&self) -> Option<MassMatrixDefect> {
         let n = self.dof();
         let mut mass = self.mass_matrix(&alloc::vec![0.0; n]).ok()?;
         if !mass.iter().all(|m| m.is_finite()) {
             return Some(MassMatrixDefect::NotFinite);
         }
-        let scale =
-            (0..n).filter_map(|i| mass.get(i * n + i)).fold(0.0_f64, |a, &b| a.max(b.abs()));
+        let diagonal: alloc::vec::Vec<f64> =
+            (0..n).filter_map(|i| mass.get(i * n + i).copied()).collect();
+        let scale = diagonal.iter().fold(0.0_f64, |a, &b| a.max(b.abs()));
+        let negligible = |d: f64| d.is_nan() || d <= 1e-12 * scale;
         crate::ldlt::factor(&mut mass, n, &mut alloc::vec![0.0; n]);
         // (The pivots after it are not numbers.)
-        (0..n)
-            .rev()
-            .find(|&j| mass.get(j * n + j).is_none_or(|&d| d.is_nan() || d <= 1e-12 * scale))
-            .map(|joint| MassMatrixDefect::NoInertia { joint })
+        let joint = (0..n).rev().find(|&j| mass.get(j * n + j).is_none_or(|&d| negligible(d)))?;
+        Some(if diagonal.get(joint).is_none_or(|&d| negligible(d)) {
+            MassMatrixDefect::NoInertia { joint }
+        } else {
+            MassMatrixDefect::Redundant { joint }
+        })
     }
 
     /// The joint (0-based) that makes `M(q = 0)` singular, if one does
     /// ([`DynamicNewtonEuler::mass_matrix_defect`]).
     pub fn singular_joint(&self) -> Option<usize> {
-        match self.mass_matrix_defect()? {
-            MassMatrixDefect::NoInertia { joint } => Some(joint),
-            MassMatrixDefect::NotFinite => None,
-        }
+        self.mass_matrix_defect()?.joint()
     }
 }
 
@@ -399,4 +404,52 @@ pub enum MassMatrixDefect {
         /// the joint, 0-based
         joint: usize,
     },
+    /// joint `joint` (0-based) moves mass, but the joints after it can move
+    /// all of it back: moved together with them, it can leave every mass
+    /// and motor inertia at rest (a later joint on its axis, nothing
+    /// massive between them)
+    Redundant {
+        /// the joint, 0-based
+        joint: usize,
+    },
+}
+
+#[cfg(feature = "alloc")]
+impl MassMatrixDefect {
+    /// The joint to blame (0-based), if one is.
+    pub fn joint(&self) -> Option<usize> {
+        match *self {
+            MassMatrixDefect::NoInertia { joint } | MassMatrixDefect::Redundant { joint } => {
+                Some(joint)
+            }
+            MassMatrixDefect::NotFinite => None,
+        }
+    }
+
+    /// What the blamed joint does, as messages put it after "joint 2
+    /// (elbow)": `moves no mass and no motor inertia`; empty for
+    /// [`MassMatrixDefect::NotFinite`].
+    pub fn what_the_joint_does(&self) -> &'static str {
+        match self {
+            MassMatrixDefect::NoInertia { .. } => "moves no mass and no motor inertia",
+            MassMatrixDefect::Redundant { .. } => {
+                "moves only what the joints after it can move back: together they can move \
+                 with every mass and motor inertia at rest"
+            }
+            MassMatrixDefect::NotFinite => "",
+        }
+    }
+
+    /// What makes `M` invertible again, for the blamed joint.
+    pub fn remedy(&self) -> &'static str {
+        match self {
+            MassMatrixDefect::NoInertia { .. } => {
+                "give that joint's link a mass or its motor an inertia"
+            }
+            MassMatrixDefect::Redundant { .. } => {
+                "give that joint's motor an inertia, or its link an inertia about its axis"
+            }
+            MassMatrixDefect::NotFinite => "use values that f64 can hold",
+        }
+    }
 }

@@ -8,7 +8,7 @@ pub use urdf::convert_to_urdf;
 use robodyn::kinematics::{Kinematics, ToolKinematics};
 use robodyn::loader::urdf::UrdfOptions;
 use robodyn::nalgebra::{SMatrix, SVector};
-use robodyn::{DynamicNewtonEuler, Dynamics, JointType, MassMatrixDefect, NewtonEuler, Robot};
+use robodyn::{DynamicNewtonEuler, Dynamics, JointType, NewtonEuler, Robot};
 use robodyn_codegen::stats::OpCounts;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
@@ -80,20 +80,20 @@ pub fn check(path: &Path, options: &UrdfOptions) -> Result<String, String> {
 /// ([`DynamicNewtonEuler::mass_matrix_defect`]): forward dynamics and `M⁻¹`
 /// do not exist for it.
 pub fn singular_mass_matrix(robot: &Robot) -> Option<String> {
-    let joint =
-        match DynamicNewtonEuler::new(robot).mass_matrix_defect()? {
-            MassMatrixDefect::NotFinite => return Some(
-                "the mass matrix at q = 0 is not finite: the robot's values are too large for f64"
-                    .to_string(),
-            ),
-            MassMatrixDefect::NoInertia { joint } => joint,
-        };
+    let defect = DynamicNewtonEuler::new(robot).mass_matrix_defect()?;
+    let Some(joint) = defect.joint() else {
+        return Some(
+            "the mass matrix at q = 0 is not finite: the robot's values are too large for f64"
+                .to_string(),
+        );
+    };
     let name = robot.joint_names.get(joint).map_or("", String::as_str);
     Some(format!(
-        "the mass matrix is singular at q = 0: joint {} ({name}) moves no mass and no motor \
-         inertia there, so forward dynamics and M⁻¹ do not exist (`eval` refuses them, \
-         `generate` and `#[robot_dynamics]` refuse the robot, `simulate` stops)",
-        joint + 1
+        "the mass matrix is singular at q = 0 (joint {} ({name}) {}), so forward dynamics \
+         and M⁻¹ do not exist (`eval` refuses them, `generate` and `#[robot_dynamics]` refuse \
+         the robot, `simulate` stops)",
+        joint + 1,
+        defect.what_the_joint_does()
     ))
 }
 
@@ -284,7 +284,8 @@ fn dynamics_fields<const N: usize>(
     let inverse = solver.mass_matrix_inverse(&q);
     if !inverse.iter().all(|x| x.is_finite()) {
         return Err("the mass matrix M(q) is singular (a joint that moves no mass and no motor \
-             inertia): M_inverse and forward_dynamics do not exist"
+             inertia, or only what the joints after it can move back; `robodyn check` names \
+             it): M_inverse and forward_dynamics do not exist"
             .into());
     }
     if let Some(applied_tau) = joints.applied_tau {

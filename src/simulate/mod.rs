@@ -151,13 +151,14 @@ fn joint_name(robot: &Robot, joint: usize) -> String {
 fn divergence_text(robot: &Robot, d: &robodyn::simulation::Divergence) -> String {
     let what = match d.reason {
         DivergenceReason::NonFiniteState => "its position or rate is no longer finite".to_owned(),
-        // NaN spreads to every joint from the one that moves no mass: name
-        // that one when M(0) shows it.
+        // NaN spreads to every joint from the one that makes M singular:
+        // name that one when M(0) shows it.
         DivergenceReason::NonFiniteDynamics => {
-            match robodyn::DynamicNewtonEuler::new(robot).singular_joint() {
-                Some(joint) => format!(
+            let defect = robodyn::DynamicNewtonEuler::new(robot).mass_matrix_defect();
+            match defect.and_then(|d| Some((d.joint()?, d.what_the_joint_does()))) {
+                Some((joint, what)) => format!(
                     "its torque or acceleration is not finite: the mass matrix is singular \
-                     (joint {} moves no mass and no motor inertia at q = 0)",
+                     (joint {} {what} at q = 0)",
                     joint_name(robot, joint)
                 ),
                 None => {
