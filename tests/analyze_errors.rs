@@ -178,6 +178,17 @@ fn positioned_errors() {
             "path.joint.to[1] is an angle: allowed units are rad, deg, found `mm` (a length)",
         ),
         (
+            // 1e308 rad: f64 steps by 1e292 rad there; its sine is noise.
+            "a joint angle too large to move from",
+            scenario(GOOD).replace(
+                "  line:\n    from: {xyz: [\"500 mm\", \"-500 mm\", \"500 mm\"], rpy: [pi, 0, 0]}\n    to: {xyz: [\"500 mm\", \"500 mm\", \"500 mm\"], rpy: [pi, 0, 0]}\n",
+                "  joint: {from: [0, 1e308, 0, 0, 0, 0], to: [1, 0, 0, 0, 0, 0]}\n",
+            ),
+            "4:21:",
+            "path.joint.from[1] = 1e308 rad is beyond ±1000000 rad, where f64 no longer resolves \
+             a joint's motion: give the angle less its whole turns",
+        ),
+        (
             "no motion",
             scenario(GOOD).replace("\"500 mm\", \"500 mm\", \"500 mm\"", "\"500 mm\", \"-500 mm\", \"500 mm\""),
             "4:3:",

@@ -345,6 +345,10 @@ fn bad_free_arguments() {
             "--start has 3 values, the robot `planar2` has 2 joints",
         ),
         (&["--duration", "1", "--start", "1,inf"][..], "--start value 2 must be finite"),
+        (
+            &["--duration", "1", "--start", "0,-1e308"][..],
+            "--start value 2 = -1e308 rad is beyond ±1000000 rad",
+        ),
     ] {
         let e = free(extra);
         assert!(e.contains(message), "{extra:?}: {e}");

@@ -7,7 +7,9 @@
 
 use robodyn::analysis::Load;
 use robodyn::loader::urdf::{self, UrdfOptions};
-use robodyn::loader::yaml::{self, found, joint_dim, num, quote, Dim, Fields, Kind, Node, Reader};
+use robodyn::loader::yaml::{
+    self, found, joint_dim, joint_value_error, num, quote, Dim, Fields, Kind, Node, Reader,
+};
 use robodyn::loader::RobotFormat;
 use robodyn::nalgebra::Vector3;
 use robodyn::simulation;
@@ -391,7 +393,11 @@ fn read_joint_values(
         .zip(&robot.joints)
         .enumerate()
         .map(|(i, (item, joint))| {
-            r.number(item, &format!("{path}[{i}]"), joint_dim(joint.joint_type))
+            let value = r.number(item, &format!("{path}[{i}]"), joint_dim(joint.joint_type))?;
+            match joint_value_error(joint.joint_type, value) {
+                Some(e) => Err(r.err(item, format!("{path}[{i}] = {e}"))),
+                None => Ok(value),
+            }
         })
         .collect()
 }

@@ -45,6 +45,31 @@ pub fn joint_dim(joint_type: JointType) -> Dim {
     }
 }
 
+/// The largest joint value a path or a start configuration may give:
+/// `1e6` rad (159,155 turns) or `1e6` m. At that size `f64` still resolves
+/// `1.2e-10` rad; beyond it the resolution fades (at `1e20` rad consecutive
+/// values are 16,384 rad apart and the sine is noise), and no joint goes
+/// that far: give an angle less its whole turns.
+pub const MAX_JOINT_VALUE: f64 = 1e6;
+
+/// Why `value` (rad or m, as `joint_type` measures it, finite) is not a
+/// joint value to start or move from: `None` within `±MAX_JOINT_VALUE`,
+/// else the rest of a sentence that names the value first.
+pub fn joint_value_error(joint_type: JointType, value: f64) -> Option<String> {
+    if value.abs() <= MAX_JOINT_VALUE {
+        return None;
+    }
+    let (unit, hint) = match joint_type {
+        JointType::Revolute => ("rad", ": give the angle less its whole turns"),
+        JointType::Prismatic => ("m", ""),
+    };
+    Some(format!(
+        "{} {unit} is beyond ±{} {unit}, where f64 no longer resolves a joint's motion{hint}",
+        num(value),
+        num(MAX_JOINT_VALUE)
+    ))
+}
+
 fn valid_name(s: &str) -> bool {
     let mut chars = s.chars();
     matches!(chars.next(), Some('a'..='z'))

@@ -36,6 +36,7 @@
 //!   keywords, non-empty lists, numbers, 3-vectors, poses, links (mass,
 //!   com, inertia);
 //! - [`joint_dim`]: whether a joint value is an angle or a length;
+//!   [`joint_value_error`]: one too large to move from;
 //! - [`found`], [`num`], [`quote`]: how messages describe a node, print a
 //!   number and quote user text.
 
@@ -43,7 +44,7 @@ pub use super::expr::{eval, Dim, ExprError, MAX_DEPTH as MAX_EXPR_DEPTH, MAX_LEN
 pub use super::message::{num, quote};
 pub use super::node::{Kind, Node};
 pub use super::reader::{found, Fields, Reader};
-pub use super::schema::joint_dim;
+pub use super::schema::{joint_dim, joint_value_error, MAX_JOINT_VALUE};
 
 use super::{too_large, LoadError, MAX_FILE_BYTES};
 
