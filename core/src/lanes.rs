@@ -256,7 +256,7 @@ macro_rules! lanes {
                 by_blocks: bool,
             ) {
                 if by_blocks {
-                    Self::pack_blocks(packed, |lane| states.get(lane));
+                    Self::pack_blocks(packed, states);
                     return;
                 }
                 for (entry, value) in packed.iter_mut().enumerate() {
@@ -292,39 +292,46 @@ macro_rules! lanes {
             }
 
             /// The entries of `packed` (column-major), `LANES` at a time, from
-            /// the states that `state(lane)` gives (`None`: a zero state).
+            /// `states` (lane `l` from `states[l]`, zero where there is none).
+            /// The states are one run of memory, so a row of `LANES`
+            /// entries of a state is one load even where it runs on into the
+            /// next state (PUMA 560: 6 entries, 8 `f32` lanes): the entries
+            /// past the state's own land in columns that are dropped. Only a
+            /// row that would run past the last state is copied entry by
+            /// entry, padded with zeros (a row built in memory entry by entry
+            /// and loaded whole cannot be forwarded from the stores, and
+            /// costs more than the load it replaces).
             #[inline(always)]
-            fn pack_blocks<'a, const R: usize, const C: usize>(
+            fn pack_blocks<const R: usize, const C: usize>(
                 packed: &mut [$name],
-                state: impl Fn(usize) -> Option<&'a SMatrix<$scalar, R, C>>,
+                states: &[SMatrix<$scalar, R, C>],
             ) {
-                let (blocks, rest) = packed.as_chunks_mut::<$lanes>();
-                for (block, values) in blocks.iter_mut().enumerate() {
-                    let rows: [$simd; $lanes] = core::array::from_fn(|lane| {
-                        state(lane)
-                            .and_then(|state| state.as_slice().as_chunks::<$lanes>().0.get(block))
-                            .map_or(<$simd>::splat(0.0), |row| <$simd>::from(*row))
-                    });
+                let size = R * C;
+                let flat: &[$scalar] = bytemuck::cast_slice(states);
+                let row = |lane: usize, start: usize| -> $simd {
+                    let at = lane * size + start;
+                    if lane >= states.len() {
+                        return <$simd>::splat(0.0);
+                    }
+                    if let Some(row) = flat.get(at..).and_then(|rest| rest.first_chunk::<$lanes>()) {
+                        return <$simd>::from(*row);
+                    }
+                    let mut row = [0.0; $lanes];
+                    let own = flat.get(at..lane * size + size).unwrap_or(&[]);
+                    for (x, y) in row.iter_mut().zip(own) {
+                        *x = *y;
+                    }
+                    <$simd>::from(row)
+                };
+                for (block, values) in packed.chunks_mut($lanes).enumerate() {
+                    // (A loop, not `array::from_fn`, which LLVM left as a call per row.)
+                    let mut rows = [<$simd>::splat(0.0); $lanes];
+                    for (lane, r) in rows.iter_mut().enumerate() {
+                        *r = row(lane, block * $lanes);
+                    }
                     for (value, column) in values.iter_mut().zip(<$simd>::transpose(rows)) {
                         *value = $name(column);
                     }
-                }
-                if rest.is_empty() {
-                    return;
-                }
-                // The last `R * C % LANES` entries, padded with zeros.
-                let rows: [$simd; $lanes] = core::array::from_fn(|lane| {
-                    let mut row = [0.0; $lanes];
-                    if let Some(state) = state(lane) {
-                        let tail = state.as_slice().as_chunks::<$lanes>().1;
-                        for (x, y) in row.iter_mut().zip(tail) {
-                            *x = *y;
-                        }
-                    }
-                    <$simd>::from(row)
-                });
-                for (value, column) in rest.iter_mut().zip(<$simd>::transpose(rows)) {
-                    *value = $name(column);
                 }
             }
 
