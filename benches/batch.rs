@@ -19,7 +19,9 @@
 //! `storing f64 results alone` and `storing f32 results alone` write a
 //! value computed beforehand into a pool of the function's results: the
 //! floor that the memory sets under any variant that writes its results
-//! (a 6 x 6 `f64` mass matrix is 288 bytes a state).
+//! (a 6 x 6 `f64` mass matrix is 288 bytes a state). `results in cache`
+//! runs a batch on the first 256 states of the pool, 64 times a pass: the
+//! same work with inputs and results that stay in the cache.
 //! After the run a table gives ns per state (median of 60 passes) and each
 //! variant's speed-up over the generated code called once per `f64` state,
 //! from passes that alternate between the variants (so both sides of a
