@@ -285,7 +285,8 @@ fn eval_names_a_singular_mass_matrix() {
     assert_eq!(code, 0, "{err}");
     assert!(
         out.contains(
-            "singular at q = 0 (joint 1 (joint1) moves only what the joints after it can move back"
+            "singular at q = 0 (joint 1 (joint1) moves only what the joints after it can move back \
+             (a later joint on its axis"
         ),
         "{out}"
     );

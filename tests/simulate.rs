@@ -474,5 +474,8 @@ fn a_massless_last_joint_is_named_when_the_simulation_stops() {
         robot.display()
     );
     let e = fails(&run(&["simulate", path_str(&write(&dir, "scenario.yaml", &text))]));
-    assert!(e.contains("the mass matrix is singular (joint 2 (joint2) moves no mass"), "{e}");
+    assert!(
+        e.contains("the mass matrix is singular (at q = 0 joint 2 (joint2) moves no mass"),
+        "{e}"
+    );
 }

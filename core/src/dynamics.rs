@@ -405,9 +405,9 @@ pub enum MassMatrixDefect {
         joint: usize,
     },
     /// joint `joint` (0-based) moves mass, but the joints after it can move
-    /// all of it back: moved together with them, it can leave every mass
-    /// and motor inertia at rest (a later joint on its axis, nothing
-    /// massive between them)
+    /// all of it back: moving it and them together can leave every body and
+    /// motor at rest (a later joint on its axis, nothing massive between
+    /// them)
     Redundant {
         /// the joint, 0-based
         joint: usize,
@@ -433,8 +433,8 @@ impl MassMatrixDefect {
         match self {
             MassMatrixDefect::NoInertia { .. } => "moves no mass and no motor inertia",
             MassMatrixDefect::Redundant { .. } => {
-                "moves only what the joints after it can move back: together they can move \
-                 with every mass and motor inertia at rest"
+                "moves only what the joints after it can move back (a later joint on its axis, \
+                 nothing massive between them)"
             }
             MassMatrixDefect::NotFinite => "",
         }
@@ -447,7 +447,8 @@ impl MassMatrixDefect {
                 "give that joint's link a mass or its motor an inertia"
             }
             MassMatrixDefect::Redundant { .. } => {
-                "give that joint's motor an inertia, or its link an inertia about its axis"
+                "give that joint's motor an inertia, or its link a mass or inertia that its \
+                 own motion moves (off its axis, for a revolute joint)"
             }
             MassMatrixDefect::NotFinite => "use values that f64 can hold",
         }

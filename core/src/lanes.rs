@@ -307,6 +307,10 @@ macro_rules! lanes {
                 states: &[SMatrix<$scalar, R, C>],
             ) {
                 let size = R * C;
+                if size == 0 {
+                    return;
+                }
+                // (Not empty: `cast_slice` is defined for these sizes.)
                 let flat: &[$scalar] = bytemuck::cast_slice(states);
                 let row = |lane: usize, start: usize| -> $simd {
                     let at = lane * size + start;

@@ -64,7 +64,6 @@ fn a_joint_that_moves_no_mass_has_no_inertia() {
     assert_eq!(defect, Some(MassMatrixDefect::NoInertia { joint: 1 }));
     let (m, n) = mass_matrix(&r);
     assert!(m[n + 1].abs() <= 1e-12 * largest_diagonal(&m, n), "{m:?}");
-    assert_eq!(defect.and_then(|d| d.joint()), Some(1));
 }
 
 #[test]

@@ -91,9 +91,10 @@ pub fn singular_mass_matrix(robot: &Robot) -> Option<String> {
     Some(format!(
         "the mass matrix is singular at q = 0 (joint {} ({name}) {}), so forward dynamics \
          and M⁻¹ do not exist (`eval` refuses them, `generate` and `#[robot_dynamics]` refuse \
-         the robot, `simulate` stops)",
+         the robot, `simulate` stops): {}",
         joint + 1,
-        defect.what_the_joint_does()
+        defect.what_the_joint_does(),
+        defect.remedy()
     ))
 }
 
@@ -285,7 +286,7 @@ fn dynamics_fields<const N: usize>(
     if !inverse.iter().all(|x| x.is_finite()) {
         return Err("the mass matrix M(q) is singular (a joint that moves no mass and no motor \
              inertia, or only what the joints after it can move back; `robodyn check` names \
-             it): M_inverse and forward_dynamics do not exist"
+             such a joint at q = 0): M_inverse and forward_dynamics do not exist"
             .into());
     }
     if let Some(applied_tau) = joints.applied_tau {

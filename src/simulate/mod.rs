@@ -159,7 +159,7 @@ fn divergence_text(robot: &Robot, d: &robodyn::simulation::Divergence) -> String
             match defect.and_then(|d| Some((d.joint()?, d.what_the_joint_does()))) {
                 Some((joint, what)) => format!(
                     "its torque or acceleration is not finite: the mass matrix is singular \
-                     (joint {} {what} at q = 0)",
+                     (at q = 0 joint {} {what})",
                     joint_name(robot, joint)
                 ),
                 None => {

@@ -392,3 +392,23 @@ impl Reader<'_> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn joint_values_up_to_a_million_are_accepted_and_beyond_refused_in_their_unit() {
+        for joint_type in [JointType::Revolute, JointType::Prismatic] {
+            for ok in [0.0, -0.0, 3.2, 1e6, -1e6, f64::MIN_POSITIVE] {
+                assert_eq!(joint_value_error(joint_type, ok), None, "{ok}");
+            }
+        }
+        let angle = joint_value_error(JointType::Revolute, 1.000_001e6).expect("beyond");
+        assert!(angle.starts_with("1000001 rad is beyond ±1000000 rad"), "{angle}");
+        assert!(angle.ends_with("give the angle less its whole turns"), "{angle}");
+        let length = joint_value_error(JointType::Prismatic, -1e308).expect("beyond");
+        assert!(length.starts_with("-1e308 m is beyond ±1000000 m"), "{length}");
+        assert!(!length.contains("turns"), "{length}");
+    }
+}
