@@ -228,6 +228,20 @@ fn wrong_unit_dimension() {
 }
 
 #[test]
+fn an_offset_beyond_a_million_is_refused_at_it() {
+    // Part of every joint value, q + offset: beyond ±1e6 rad f64 no longer
+    // resolves the joint's motion (the bound of a path's joint values).
+    reject(
+        &joint("offset: 1e308"),
+        3,
+        13,
+        "joints[0].offset = 1e308 rad is beyond ±1000000 rad, where f64 no longer resolves",
+    );
+    reject(&joint("type: prismatic\n    offset: -2e6"), 4, 13, "joints[0].offset = -2000000 m");
+    assert!(Robot::from_yaml_str(&joint("offset: -1e6"), "arm.yaml").is_ok());
+}
+
+#[test]
 fn unit_on_a_field_without_units() {
     reject(
         "name: r\ngravity: [0, 0, -9.81 m]\njoints: [{}]\n",

@@ -250,6 +250,10 @@ impl Reader<'_> {
             }
         }
         let offset = self.opt_number(&f, "offset", q_dim, 0.0)?;
+        // Part of every joint value (`q + offset`): the same bound as a path's.
+        if let (Some(n), Some(e)) = (f.get("offset"), joint_value_error(joint_type, offset)) {
+            return Err(self.err(n, format!("{} = {e}", f.path("offset"))));
+        }
 
         let limits = match f.get("limits") {
             Some(l) => self.limits(l, &f.path("limits"), q_dim)?,
