@@ -49,9 +49,10 @@
 //! no movable joint or more than [`MAX_JOINTS`](crate::model::MAX_JOINTS),
 //! a second `inertial`, `mass` or `inertia`, zero axes and axes whose
 //! length is off 1 by more than 1e-6, negative masses, negative damping,
-//! friction, velocity or effort, `lower > upper`, inertias that are not physically possible (the YAML
-//! loader's checks and messages; [`UrdfOptions::accept_nonphysical_inertia`]
-//! turns them into warnings), numbers that are not finite, missing required
+//! friction, velocity or effort, `lower > upper`, inertias that are not
+//! physically possible (the YAML loader's checks and messages;
+//! [`UrdfOptions::accept_nonphysical_inertia`] turns them into warnings),
+//! numbers that are not finite, missing required
 //! attributes, xacro macros (run `xacro` first), DTDs and malformed XML.
 //! Ignored: `visual`, `collision` (and so every mesh), `material`,
 //! `gazebo`, `transmission`, `calibration`, `safety_controller` and any

@@ -22,15 +22,22 @@ pub struct SingularityMeasures {
     pub shoulder_distance: f64,
 }
 
+impl SingularityMeasures {
+    /// The branch these measures' configuration belongs to: the sides of
+    /// the three singularities it is on.
+    pub fn branch(&self) -> Branch {
+        Branch {
+            shoulder_flipped: self.shoulder_distance < 0.0,
+            elbow_flipped: self.sin_elbow < 0.0,
+            wrist_flipped: self.sin_q5 < 0.0,
+        }
+    }
+}
+
 impl SphericalWristIk {
     /// The branch a configuration belongs to.
     pub fn branch_of(&self, q: &SVector<f64, 6>) -> Branch {
-        let m = self.measures(q);
-        Branch {
-            shoulder_flipped: m.shoulder_distance < 0.0,
-            elbow_flipped: m.sin_elbow < 0.0,
-            wrist_flipped: m.sin_q5 < 0.0,
-        }
+        self.measures(q).branch()
     }
 
     /// How close `q` is to each singularity.
@@ -84,13 +91,23 @@ impl SphericalWristIk {
         before: &SingularityMeasures,
         after: &SingularityMeasures,
     ) -> Option<IkError> {
-        let flipped = |b: f64, a: f64| (b < 0.0) != (a < 0.0);
-        let pairs = [
-            (Singularity::Wrist, before.sin_q5, after.sin_q5),
-            (Singularity::Elbow, before.sin_elbow, after.sin_elbow),
-            (Singularity::Shoulder, before.shoulder_distance, after.shoulder_distance),
+        let (b, a) = (before.branch(), after.branch());
+        let changes = [
+            (b.wrist_flipped != a.wrist_flipped, Singularity::Wrist, before.sin_q5, after.sin_q5),
+            (
+                b.elbow_flipped != a.elbow_flipped,
+                Singularity::Elbow,
+                before.sin_elbow,
+                after.sin_elbow,
+            ),
+            (
+                b.shoulder_flipped != a.shoulder_flipped,
+                Singularity::Shoulder,
+                before.shoulder_distance,
+                after.shoulder_distance,
+            ),
         ];
-        pairs.into_iter().find(|&(_, b, a)| flipped(b, a)).map(|(singularity, before, after)| {
+        changes.into_iter().find(|change| change.0).map(|(_, singularity, before, after)| {
             IkError::BranchChange { singularity, before, after }
         })
     }
