@@ -25,6 +25,15 @@ pub enum Convention {
     Placed,
 }
 
+/// The largest joint value (rad or m) a path, a start configuration or a
+/// joint offset may give, and the largest fixed angle of a robot's
+/// geometry (`alpha`, a prismatic joint's `theta`, `rpy`): `1e6` rad is
+/// 159,155 turns, where `f64` still resolves `1.2e-10` rad; beyond it the
+/// resolution fades (at `1e20` rad consecutive values are 16,384 rad apart
+/// and the sine is noise), and no joint goes that far: give an angle less
+/// its whole turns.
+pub const MAX_JOINT_VALUE: f64 = 1e6;
+
 /// How a joint moves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum JointType {

@@ -242,6 +242,42 @@ fn an_offset_beyond_a_million_is_refused_at_it() {
 }
 
 #[test]
+fn fixed_angles_beyond_a_million_are_refused_at_them() {
+    // alpha, a prismatic joint's theta and a pose's rpy: their sine and
+    // cosine, like a joint value's, fade beyond ±1e6 rad.
+    reject(
+        &joint("alpha: 1e308"),
+        3,
+        12,
+        "joints[0].alpha = 1e308 rad is beyond ±1000000 rad, where f64 no longer resolves its sine and cosine",
+    );
+    reject(
+        &joint("type: prismatic\n    theta: -3e6"),
+        4,
+        12,
+        "joints[0].theta = -3000000 rad is beyond",
+    );
+    reject(
+        "name: r\nbase: {rpy: [0, 2e6, 0]}\njoints:\n  - {}\n",
+        2,
+        17,
+        "base.rpy[1] = 2000000 rad is beyond ±1000000 rad",
+    );
+    reject(
+        "name: r\njoints:\n  - {}\ntool:\n  rpy: [0, 0, 1e8 deg]\n",
+        5,
+        15,
+        "tool.rpy[2] = 1745329.2",
+    );
+    assert!(Robot::from_yaml_str(&joint("alpha: -1e6"), "arm.yaml").is_ok());
+    assert!(Robot::from_yaml_str(
+        "name: r\nbase: {rpy: [1e6, 0, 0]}\njoints:\n  - {}\n",
+        "arm.yaml"
+    )
+    .is_ok());
+}
+
+#[test]
 fn unit_on_a_field_without_units() {
     reject(
         "name: r\ngravity: [0, 0, -9.81 m]\njoints: [{}]\n",

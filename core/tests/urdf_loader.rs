@@ -365,6 +365,16 @@ fn numbers_refused() {
         let text = arm("").replace(r#"xyz="0 0 0.3""#, &format!(r#"xyz="0 {bad} 0.3""#));
         refused_value(&text, &format!("<origin xyz=\"0 {bad}"), "xyz", "must be finite");
     }
+    // An angle whose sine f64 no longer resolves: the bound of joint values.
+    let text = arm("").replace(r#"xyz="0 0 0.3" rpy="0 0 0""#, r#"xyz="0 0 0.3" rpy="0 1e308 0""#);
+    refused_value(
+        &text,
+        "<origin xyz=\"0 0 0.3\" rpy=\"0 1e308",
+        "rpy",
+        "<origin rpy> angle 1e308 rad is beyond ±1000000 rad",
+    );
+    let text = arm("").replace(r#"xyz="0 0 0.3" rpy="0 0 0""#, r#"xyz="0 0 0.3" rpy="0 -1e6 0""#);
+    assert!(load(&text, &none()).is_ok(), "-1e6 rad is within the bound");
     let text = arm("").replace(r#"<mass value="2"/>"#, r#"<mass value="two"/>"#);
     refused_value(
         &text,

@@ -3,7 +3,10 @@
 mod support;
 
 use nalgebra::SVector;
-use robodyn::trajectory::{JointQuintic, JointState, Quintic, TrajectoryError};
+use robodyn::model::MAX_JOINT_VALUE;
+use robodyn::trajectory::{
+    JointLine, JointQuintic, JointState, JointTrajectory, ProfileSpec, Quintic, TrajectoryError,
+};
 use robodyn_testkit::Rng;
 
 #[test]
@@ -98,4 +101,37 @@ fn joint_quintic_errors_name_the_joint() {
     let j = JointQuintic::rest_to_rest(&q0, &SVector::<f64, 3>::new(1.0, 2.0, 3.0), 2.0).unwrap();
     assert_eq!(j.sample(f64::NAN), j.sample(0.0));
     assert_eq!(j.sample(5.0).q, SVector::<f64, 3>::new(1.0, 2.0, 3.0));
+}
+
+#[test]
+fn joint_positions_beyond_the_bound_are_refused() {
+    // 1e308 rad is finite but f64 spaces its neighbours 1e292 rad apart: a
+    // sine there is noise. Both constructors refuse it, naming the joint and
+    // the end; the bound itself is accepted.
+    let zero = SVector::<f64, 3>::zeros();
+    let mut far = SVector::<f64, 3>::new(0.5, 0.0, 0.0);
+    far[1] = 1e308;
+    let spec = ProfileSpec::Quintic { duration: 1.0 };
+    match JointLine::new(&zero, &far, spec) {
+        Err(e @ TrajectoryError::JointValueTooLarge { joint: 1, what: "q1", value: 1e308 }) => {
+            let text = e.to_string();
+            assert!(text.contains("joint 1") && text.contains("q1"), "{text}");
+            assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
+        }
+        other => panic!("{other:?}"),
+    }
+    match JointQuintic::rest_to_rest(&(-far), &zero, 1.0) {
+        Err(TrajectoryError::JointValueTooLarge { joint: 1, what: "q0", value: -1e308 }) => {}
+        other => panic!("{other:?}"),
+    }
+    // Just past the bound, and exactly at it.
+    far[1] = MAX_JOINT_VALUE * (1.0 + f64::EPSILON);
+    assert!(matches!(
+        JointLine::new(&far, &zero, spec),
+        Err(TrajectoryError::JointValueTooLarge { joint: 1, what: "q0", .. })
+    ));
+    far[1] = MAX_JOINT_VALUE;
+    let line = JointLine::new(&zero, &far, spec).expect("at the bound");
+    assert_eq!(line.state(1.0).q, far);
+    assert!(JointQuintic::rest_to_rest(&far, &zero, 1.0).is_ok());
 }

@@ -99,9 +99,11 @@ impl ProfileInput {
             | PeakSpeedTooHigh { .. }
             | PeakSpeedUnreachable { .. } => self.peak_speed_pos,
             InvalidAcceleration { .. } => self.peak_acceleration_pos,
-            NoMotion | InvalidLength { .. } | NonFinite { .. } | JointNonFinite { .. } => {
-                Some(path_pos)
-            }
+            NoMotion
+            | InvalidLength { .. }
+            | NonFinite { .. }
+            | JointNonFinite { .. }
+            | JointValueTooLarge { .. } => Some(path_pos),
             _ => None,
         }
         .unwrap_or(self.pos);

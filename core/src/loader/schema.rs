@@ -14,7 +14,7 @@ use super::expr::Dim;
 use super::inertia;
 use super::message::{inertia_message, num, quote};
 use super::node::{Kind, Node};
-use super::reader::{found, Reader, R};
+use super::reader::{found, Fields, Reader, R};
 use crate::model::{
     Convention, Friction, Inertia, Joint, JointLimits, JointType, Link, Motor, Pose, Robot,
     MAX_JOINTS, STANDARD_GRAVITY,
@@ -45,26 +45,34 @@ pub fn joint_dim(joint_type: JointType) -> Dim {
     }
 }
 
-/// The largest joint value a path or a start configuration may give:
-/// `1e6` rad (159,155 turns) or `1e6` m. At that size `f64` still resolves
-/// `1.2e-10` rad; beyond it the resolution fades (at `1e20` rad consecutive
-/// values are 16,384 rad apart and the sine is noise), and no joint goes
-/// that far: give an angle less its whole turns.
-pub const MAX_JOINT_VALUE: f64 = 1e6;
+pub use crate::model::MAX_JOINT_VALUE;
 
 /// Why `value` (rad or m, as `joint_type` measures it, finite) is not a
 /// joint value to start or move from: `None` within `±MAX_JOINT_VALUE`,
 /// else the rest of a sentence that names the value first.
 pub fn joint_value_error(joint_type: JointType, value: f64) -> Option<String> {
+    match joint_type {
+        JointType::Revolute => {
+            beyond(value, "rad", "a joint's motion", ": give the angle less its whole turns")
+        }
+        JointType::Prismatic => beyond(value, "m", "a joint's motion", ""),
+    }
+}
+
+/// Why `value` (rad, finite) is not a fixed angle of a robot's geometry
+/// (`alpha`, a prismatic joint's `theta`, an `rpy` angle): as
+/// [`joint_value_error`], the same bound.
+pub fn fixed_angle_error(value: f64) -> Option<String> {
+    beyond(value, "rad", "its sine and cosine", ": give the angle less its whole turns")
+}
+
+/// `None` within `±MAX_JOINT_VALUE`, else why not, naming `value` first.
+fn beyond(value: f64, unit: &str, what_fades: &str, hint: &str) -> Option<String> {
     if value.abs() <= MAX_JOINT_VALUE {
         return None;
     }
-    let (unit, hint) = match joint_type {
-        JointType::Revolute => ("rad", ": give the angle less its whole turns"),
-        JointType::Prismatic => ("m", ""),
-    };
     Some(format!(
-        "{} {unit} is beyond ±{} {unit}, where f64 no longer resolves a joint's motion{hint}",
+        "{} {unit} is beyond ±{} {unit}, where f64 no longer resolves {what_fades}{hint}",
         num(value),
         num(MAX_JOINT_VALUE)
     ))
@@ -101,9 +109,30 @@ impl Reader<'_> {
             pose.xyz = self.vec3(x, &f.path("xyz"), Dim::Length, "[x, y, z]")?;
         }
         if let Some(x) = f.get("rpy") {
-            pose.rpy = self.vec3(x, &f.path("rpy"), Dim::Angle, "[roll, pitch, yaw]")?;
+            let path = f.path("rpy");
+            pose.rpy = self.vec3(x, &path, Dim::Angle, "[roll, pitch, yaw]")?;
+            // (`vec3` read a list of three, so these are its items.)
+            let items = match &x.kind {
+                Kind::Seq(items) => items.as_slice(),
+                _ => &[],
+            };
+            for (i, (item, angle)) in items.iter().zip(pose.rpy).enumerate() {
+                if let Some(e) = fixed_angle_error(angle) {
+                    return Err(self.err(item, format!("{path}[{i}] = {e}")));
+                }
+            }
         }
         Ok(pose)
+    }
+
+    /// A fixed angle of the geometry (`alpha`, `theta`), 0 when absent,
+    /// within [`fixed_angle_error`]'s bound.
+    fn fixed_angle(&self, f: &Fields, key: &str) -> R<f64> {
+        let angle = self.opt_number(f, key, Dim::Angle, 0.0)?;
+        match (f.get(key), fixed_angle_error(angle)) {
+            (Some(n), Some(e)) => Err(self.err(n, format!("{} = {e}", f.path(key)))),
+            _ => Ok(angle),
+        }
     }
 
     fn robot(&self, root: &Node) -> R<Robot> {
@@ -214,7 +243,7 @@ impl Reader<'_> {
         let q_dim = joint_dim(joint_type);
 
         let a = self.opt_number(&f, "a", Dim::Length, 0.0)?;
-        let alpha = self.opt_number(&f, "alpha", Dim::Angle, 0.0)?;
+        let alpha = self.fixed_angle(&f, "alpha")?;
         let mut d = 0.0;
         let mut theta = 0.0;
         match joint_type {
@@ -232,7 +261,7 @@ impl Reader<'_> {
                 }
             }
             JointType::Prismatic => {
-                theta = self.opt_number(&f, "theta", Dim::Angle, 0.0)?;
+                theta = self.fixed_angle(&f, "theta")?;
                 if let Some(dn) = f.get("d") {
                     let p = f.path("d");
                     let v = self.number(dn, &p, Dim::Length)?;

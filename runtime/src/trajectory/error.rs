@@ -1,6 +1,7 @@
 //! The one error type of the trajectory module.
 
 use core::fmt;
+use robodyn_core::model::MAX_JOINT_VALUE;
 use robodyn_core::readable::Readable;
 
 /// Which profile an error is about (also returned by [`Profile::kind`]).
@@ -88,6 +89,19 @@ pub enum TrajectoryError {
         /// the joint index, from 0
         joint: usize,
         /// which value (`"q0"`, `"qd1"`, ...)
+        what: &'static str,
+        /// the value
+        value: f64,
+    },
+    /// A joint position (`q0`, `q1`) beyond ±[`MAX_JOINT_VALUE`] rad or m,
+    /// where `f64` no longer resolves a joint's motion (give an angle less
+    /// its whole turns).
+    ///
+    /// [`MAX_JOINT_VALUE`]: robodyn_core::model::MAX_JOINT_VALUE
+    JointValueTooLarge {
+        /// the joint index, from 0
+        joint: usize,
+        /// which value (`"q0"`, `"q1"`)
         what: &'static str,
         /// the value
         value: f64,
@@ -193,6 +207,13 @@ impl fmt::Display for TrajectoryError {
             JointNonFinite { joint, what, value } => {
                 write!(f, "joint {joint}: {what} is {value}: it must be finite")
             }
+            JointValueTooLarge { joint, what, value } => write!(
+                f,
+                "joint {joint}: {what} is {}: it is beyond ±{} (rad or m), where f64 no longer \
+                 resolves a joint's motion",
+                r(value),
+                r(MAX_JOINT_VALUE)
+            ),
             Overflow => f.write_str(
                 "the motion's velocity, acceleration or jerk overflows f64 \
                  (the duration is far too short or too long for the distance)",

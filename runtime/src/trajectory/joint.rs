@@ -3,6 +3,16 @@
 use nalgebra::SVector;
 
 use super::{check_duration, Profile, ProfileSpec, Quintic, TrajectoryError};
+use robodyn_core::model::MAX_JOINT_VALUE;
+
+/// A joint position (finite) within ±[`MAX_JOINT_VALUE`]: beyond it `f64`
+/// no longer resolves a joint's motion (the sine of 1e20 rad is noise).
+fn check_position(joint: usize, what: &'static str, value: f64) -> Result<(), TrajectoryError> {
+    if value.abs() <= MAX_JOINT_VALUE {
+        return Ok(());
+    }
+    Err(TrajectoryError::JointValueTooLarge { joint, what, value })
+}
 
 /// Joint positions, velocities and accelerations at one end of a segment.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -59,7 +69,8 @@ impl<const N: usize> JointQuintic<N> {
     /// Errors: [`TrajectoryError::InvalidDuration`],
     /// [`TrajectoryError::JointNonFinite`] (naming the joint and the value:
     /// `q0`, `qd0`, `qdd0`, `q1`, `qd1`, `qdd1`),
-    /// [`TrajectoryError::Overflow`].
+    /// [`TrajectoryError::JointValueTooLarge`] (a position beyond
+    /// ±[`MAX_JOINT_VALUE`]), [`TrajectoryError::Overflow`].
     pub fn new(
         start: &JointState<N>,
         end: &JointState<N>,
@@ -84,6 +95,8 @@ impl<const N: usize> JointQuintic<N> {
             if let Some(&(what, value)) = values.iter().find(|(_, v)| !v.is_finite()) {
                 return Err(TrajectoryError::JointNonFinite { joint: i, what, value });
             }
+            check_position(i, "q0", q0)?;
+            check_position(i, "q1", q1)?;
             let [p0, v0, a0, p1, v1, a1] = values.map(|(_, v)| v);
             *joint = Quintic::new(p0, v0, a0, p1, v1, a1, duration)?;
         }
@@ -164,9 +177,11 @@ impl<const N: usize> JointLine<N> {
     /// From `from` to `to` along the profile `spec` over the largest travel.
     ///
     /// Errors: [`TrajectoryError::JointNonFinite`] for a non-finite end
-    /// (`q0` for `from`, `q1` for `to`), [`TrajectoryError::Overflow`] when
-    /// a travel is not finite, and the profile's own errors (a zero travel
-    /// is [`TrajectoryError::InvalidLength`]).
+    /// (`q0` for `from`, `q1` for `to`),
+    /// [`TrajectoryError::JointValueTooLarge`] for one beyond
+    /// ±[`MAX_JOINT_VALUE`], [`TrajectoryError::Overflow`] when a travel is
+    /// not finite, and the profile's own errors (a zero travel is
+    /// [`TrajectoryError::InvalidLength`]).
     pub fn new(
         from: &SVector<f64, N>,
         to: &SVector<f64, N>,
@@ -175,6 +190,9 @@ impl<const N: usize> JointLine<N> {
         for (what, end) in [("q0", from), ("q1", to)] {
             if let Some((joint, &value)) = end.iter().enumerate().find(|(_, v)| !v.is_finite()) {
                 return Err(TrajectoryError::JointNonFinite { joint, what, value });
+            }
+            for (joint, &value) in end.iter().enumerate() {
+                check_position(joint, what, value)?;
             }
         }
         let delta = to - from;

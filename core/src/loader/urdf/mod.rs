@@ -52,7 +52,8 @@
 //! friction, velocity or effort, `lower > upper`, inertias that are not
 //! physically possible (the YAML loader's checks and messages;
 //! [`UrdfOptions::accept_nonphysical_inertia`] turns them into warnings),
-//! numbers that are not finite, missing required
+//! numbers that are not finite, `rpy` angles beyond ±1e6 rad
+//! ([`MAX_JOINT_VALUE`](crate::model::MAX_JOINT_VALUE)), missing required
 //! attributes, xacro macros (run `xacro` first), DTDs and malformed XML.
 //! Ignored: `visual`, `collision` (and so every mesh), `material`,
 //! `gazebo`, `transmission`, `calibration`, `safety_controller` and any
@@ -85,6 +86,7 @@ mod chain;
 
 use super::inertia;
 use super::message::{inertia_message, num, quote};
+use super::schema::fixed_angle_error;
 use super::{read_text_file, too_large, LoadError, MAX_FILE_BYTES};
 use crate::frames::Transform;
 use crate::inertia::{BodyInertia, Sym3};
@@ -320,8 +322,11 @@ impl<'a> Reader<'a, '_> {
     fn origin(&self, node: Node<'a, 'a>) -> R<Pose> {
         let Some(o) = Self::child(node, "origin") else { return Ok(Pose::IDENTITY) };
         let xyz = self.vector(o, "xyz", [0.0; 3])?;
-        let rpy = self.vector(o, "rpy", [0.0; 3])?.map(snap_right_angle);
-        Ok(Pose { xyz, rpy })
+        let rpy = self.vector(o, "rpy", [0.0; 3])?;
+        if let Some(e) = rpy.iter().find_map(|angle| fixed_angle_error(*angle)) {
+            return Err(self.err_attr(o, "rpy", format!("<origin rpy> angle {e}")));
+        }
+        Ok(Pose { xyz, rpy: rpy.map(snap_right_angle) })
     }
 
     /// xacro elements mean the file is a template, not a URDF yet.
