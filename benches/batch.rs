@@ -16,6 +16,10 @@
 //! every state, where the `f64` `sin_cos` of that angle takes its slow path.
 //! `sin_cos_4` and `sin_cos_5` time `sin_cos_n` of that many joint angles
 //! alone: the floor under a batched pass of a function that takes them.
+//! `atan2` times `atan2` alone, one pair per `libm::atan2` call against
+//! four in one `F64x4::atan2`, the piece the inverse kinematics would run
+//! on lanes (the speed-up column of its second and fourth rows is over the
+//! first: one call per pair of random arguments).
 //! `storing f64 results alone` and `storing f32 results alone` write a
 //! value computed beforehand into a pool of the function's results: the
 //! floor that the memory sets under any variant that writes its results
@@ -367,6 +371,57 @@ fn sin_cos_variants<'a, const N: usize, const A: usize>(
     ]
 }
 
+/// `atan2` alone, of `(q2, q3)` of each state (random, as no branch
+/// predictor can learn them) and along a smooth path (`(sin, cos + 0.3)` of
+/// angles a thousandth of a turn apart, as the inverse kinematics of a path
+/// takes them): `libm::atan2` once per pair, which the inverse kinematics
+/// calls nine times a sample, against four pairs in one `F64x4::atan2`.
+fn atan2_variants<'a, const N: usize>(pool: &'a [common::State<N>]) -> Variants<'a> {
+    let random: Vec<(f64, f64)> = pool.iter().map(|s| (s.q[1 % N], s.q[2 % N])).collect();
+    let smooth: Vec<(f64, f64)> = (0..pool.len())
+        .map(|i| {
+            let angle = i as f64 * std::f64::consts::TAU / 1000.0;
+            (angle.sin(), angle.cos() + 0.3)
+        })
+        .collect();
+    let lanes = |pairs: &[(f64, f64)]| -> Vec<(F64x4, F64x4)> {
+        pairs
+            .chunks(4)
+            .map(|c| {
+                let lane = |f: fn(&(f64, f64)) -> f64| {
+                    F64x4::from_array(std::array::from_fn(|l| c.get(l).map_or(1.0, f)))
+                };
+                (lane(|p| p.0), lane(|p| p.1))
+            })
+            .collect()
+    };
+    let one_per_call = |pairs: Vec<(f64, f64)>| -> Box<dyn FnMut() + 'a> {
+        let mut out = vec![0.0; pairs.len()];
+        Box::new(move || {
+            for ((y, x), out) in pairs.iter().zip(out.iter_mut()) {
+                *out = libm::atan2(*y, *x);
+            }
+            black_box(&out);
+        })
+    };
+    let on_lanes = |lanes: Vec<(F64x4, F64x4)>| -> Box<dyn FnMut() + 'a> {
+        let mut out = vec![F64x4::default(); lanes.len()];
+        Box::new(move || {
+            for ((y, x), out) in lanes.iter().zip(out.iter_mut()) {
+                *out = y.atan2(*x);
+            }
+            black_box(&out);
+        })
+    };
+    let (random_lanes, smooth_lanes) = (lanes(&random), lanes(&smooth));
+    vec![
+        ("libm, one pair per call, random", one_per_call(random)),
+        ("F64x4, random", on_lanes(random_lanes)),
+        ("libm, one pair per call, along a path", one_per_call(smooth)),
+        ("F64x4, along a path", on_lanes(smooth_lanes)),
+    ]
+}
+
 /// `q` with its middle joint at pi in every state.
 fn held_at_pi<const N: usize>(q: &[SVector<f64, N>]) -> Vec<SVector<f64, N>> {
     q.iter()
@@ -414,11 +469,13 @@ fn bench_robot<const N: usize, G>(
 {
     let generic = common::generic::<N>(name);
     let pool = states::<N>(0x0ba7_c4e5);
-    let functions = ["inverse_dynamics", "mass_matrix", "gravity", "sin_cos_4", "sin_cos_5"];
+    let functions =
+        ["inverse_dynamics", "mass_matrix", "gravity", "sin_cos_4", "sin_cos_5", "atan2"];
     for function in functions {
         let mut variants = match function {
             "sin_cos_4" => sin_cos_variants::<N, 4>(&pool),
             "sin_cos_5" => sin_cos_variants::<N, 5>(&pool),
+            "atan2" => atan2_variants::<N>(&pool),
             _ => variants(generated, &generic, function, &pool),
         };
         let mut group = c.benchmark_group(format!("{name}/{function}"));

@@ -380,6 +380,15 @@ lanes! {
     crate::trig::slow_lanes_n
 }
 
+impl F64x4 {
+    /// `atan2(self, x)` in each lane, `libm::atan2` bit for bit
+    /// ([`crate::atan2`]), as [`f64::atan2`] is `atan2(self, other)`.
+    #[inline(always)]
+    pub fn atan2(self, x: Self) -> Self {
+        F64x4(crate::atan2::atan2_f64x4(self.0, x.0))
+    }
+}
+
 lanes! {
     /// Eight `f32` states in one value.
     F32x8(wide::f32x8), f32, 8, crate::trig_f32::short_path,

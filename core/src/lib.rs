@@ -36,6 +36,7 @@ extern crate alloc;
 extern crate std;
 
 pub mod articulated_body;
+pub mod atan2;
 pub mod base_parameters;
 pub mod body;
 pub mod crba;

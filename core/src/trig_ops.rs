@@ -10,11 +10,13 @@
 //! stored to the stack and its results loaded back: the same arithmetic,
 //! slower; README, "Batches of states", has the measurement.)
 
-use core::ops::{Add, BitAnd, BitOr, BitXor, Mul, Not, Sub};
+use core::ops::{Add, BitAnd, BitOr, BitXor, Div, Mul, Not, Sub};
 
 /// One number or a SIMD vector of them, with the bit-level operations of
 /// the kernels' quadrant step.
-pub trait TrigOps: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> {
+pub trait TrigOps:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self>
+{
     /// The number type of one lane.
     type Scalar: Copy;
     /// The bits of the lanes (`u64`, `u32`, or a vector of them).
@@ -48,6 +50,10 @@ pub trait TrigOps: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output =
     fn wrapping_add(a: Self::Bits, b: Self::Bits) -> Self::Bits;
     /// `a << shift`.
     fn shl(a: Self::Bits, shift: u32) -> Self::Bits;
+    /// `if_true` in the lanes where `mask` is set, `if_false` elsewhere
+    /// (fdlibm's branches on the size of an argument, as on lanes:
+    /// [`crate::atan2`]).
+    fn select(mask: Self::Mask, if_true: Self, if_false: Self) -> Self;
 }
 
 /// The methods both kinds of [`TrigOps`] take from the type's own of the
@@ -112,6 +118,14 @@ macro_rules! scalar_ops {
             fn wrapping_add(a: $bits, b: $bits) -> $bits {
                 a.wrapping_add(b)
             }
+            #[inline(always)]
+            fn select(mask: bool, if_true: Self, if_false: Self) -> Self {
+                if mask {
+                    if_true
+                } else {
+                    if_false
+                }
+            }
         }
     };
 }
@@ -160,6 +174,10 @@ macro_rules! vector_ops {
             #[inline(always)]
             fn wrapping_add(a: $bits, b: $bits) -> $bits {
                 a + b
+            }
+            #[inline(always)]
+            fn select(mask: Self, if_true: Self, if_false: Self) -> Self {
+                mask.select(if_true, if_false)
             }
         }
     };

@@ -1,0 +1,270 @@
+//! `atan2` on SIMD lanes, bit for bit `libm::atan2` in every lane: the
+//! first piece of running the inverse kinematics on lanes, several path
+//! samples per pass as the dynamics are (issue 10; the inverse kinematics
+//! takes nine `atan2` a sample, README "Batches of states").
+//!
+//! `libm::atan2` is fdlibm's `e_atan2.c` and `s_atan.c`: reduce `|y/x|` to
+//! one of five intervals by its size, a rational step onto `[-7/16, 7/16]`,
+//! one odd polynomial of degree 22, and `atan` of the interval's centre
+//! added back in two parts. Every branch of it is on the size of `|y/x|` or
+//! on signs, so on lanes each branch becomes a select ([`TrigOps::select`])
+//! and each lane runs exactly the operations one call runs, with no fused
+//! multiply-add: the same bits. What is not such a branch (a zero, an
+//! infinity or NaN, a subnormal or `|y/x|` beyond `2^±63`, where fdlibm
+//! returns a constant or avoids an underflow) is the slow path, and
+//! [`atan2_f64x4`] gives those lanes `libm::atan2` itself.
+
+use crate::trig_ops::TrigOps;
+
+// fdlibm's constants, by their bits (`s_atan.c`, `e_atan2.c`).
+
+/// `atan` of the centres of fdlibm's intervals (0.5, 1, 1.5, infinity) in
+/// two parts, `hi + lo`.
+const ATAN_HI: [u64; 4] =
+    [0x3FDD_AC67_0561_BB4F, 0x3FE9_21FB_5444_2D18, 0x3FEF_730B_D281_F69B, 0x3FF9_21FB_5444_2D18];
+const ATAN_LO: [u64; 4] =
+    [0x3C7A_2B7F_222F_65E2, 0x3C81_A626_3314_5C07, 0x3C70_0788_7AF0_CBBD, 0x3C91_A626_3314_5C07];
+
+/// fdlibm's `aT`: `atan(x) = x - x (s1 + s2)` on `[-7/16, 7/16]`, the
+/// odd and the even powers of `x^2` apart.
+const AT: [u64; 11] = [
+    0x3FD5_5555_5555_550D,
+    0xBFC9_9999_9998_EBC4,
+    0x3FC2_4924_9200_83FF,
+    0xBFBC_71C6_FE23_1671,
+    0x3FB7_45CD_C54C_206E,
+    0xBFB3_B0F2_AF74_9A6D,
+    0x3FB1_0D66_A0D0_3D51,
+    0xBFAD_DE2D_52DE_FD9A,
+    0x3FA9_7B4B_2476_0DEB,
+    0xBFA2_B444_2C6A_6C2F,
+    0x3F90_AD3A_E322_DA11,
+];
+
+/// `pi` (`0x400921FB54442D18`) and `pi - PI` (fdlibm's `pi_lo`).
+const PI: f64 = core::f64::consts::PI;
+const PI_LO: u64 = 0x3CA1_A626_3314_5C07;
+
+/// The slow path's bounds, `2^-900` and `2^900`: within them both `|x|`
+/// and `|y|` are normal and scaling either by `2^63` stays normal, so the
+/// ratio tests below decide fdlibm's tests on the high words.
+const TINY: u64 = 123 << 52;
+const HUGE: u64 = 1923 << 52;
+/// `2^63`: fdlibm returns `±pi/2` where `|y| > 2^64 |x|` (by the high
+/// words) and `±pi` where `|y| < 2^-64 |x|` and `x < 0`; within `2^63`
+/// both ways it takes the general path.
+const RATIO: f64 = 9_223_372_036_854_775_808.0;
+
+/// fdlibm's interval bounds for `t = |y/x|`: its tests on the high word
+/// (`ix < 0x3fdc0000` and so on) are `t <` these exactly, for `t >= 0`,
+/// as their low words are zero.
+const BOUND_TINY: f64 = 7.450_580_596_923_828e-9; // 2^-27
+const BOUND_0: f64 = 0.4375;
+const BOUND_1: f64 = 0.6875;
+const BOUND_2: f64 = 1.1875;
+const BOUND_3: f64 = 2.4375;
+
+/// `atan2(y, x)` of each lane on the general path, and the mask of the
+/// lanes that need the slow path instead (their result is not to be used).
+/// Every other lane is `libm::atan2(y, x)` bit for bit.
+#[inline(always)]
+pub fn short_path<T: TrigOps<Scalar = f64>>(y: T, x: T) -> (T, T::Mask) {
+    let (ax, ay) = (x.abs(), y.abs());
+    // NaN fails every `<=`, so `not_le` catches it with infinities.
+    let slow = ax.lt(T::splat(f64::from_bits(TINY)))
+        | ay.lt(T::splat(f64::from_bits(TINY)))
+        | ax.not_le(T::splat(f64::from_bits(HUGE)))
+        | ay.not_le(T::splat(f64::from_bits(HUGE)))
+        | ay.not_le(ax * T::splat(RATIO))
+        | ax.not_le(ay * T::splat(RATIO));
+    let t = (y / x).abs();
+    let z = atan_of_positive(t);
+    // atan2 = pi - atan|y/x| for x < 0 (in fdlibm's two parts), then the
+    // sign of y: `(z - pi_lo) - pi` for both negative is this negated.
+    let left = T::splat(PI) - (z - T::splat(f64::from_bits(PI_LO)));
+    let r = T::select(x.lt(T::splat(0.0)), left, z);
+    let sign = y.to_bits() & T::splat_bits(SIGN);
+    (T::from_bits(r.to_bits() ^ sign), slow)
+}
+
+/// The sign bit of an `f64`.
+const SIGN: u64 = 1 << 63;
+
+/// fdlibm's `atan(t)` for a normal `t` in `[2^-64, 2^64]`, its interval
+/// branches as selects (`s_atan.c`; `t` positive, so its sign step drops).
+#[inline(always)]
+fn atan_of_positive<T: TrigOps<Scalar = f64>>(t: T) -> T {
+    let one = T::splat(1.0);
+    let below = |bound: f64| t.lt(T::splat(bound));
+    let (in_0, in_1, in_2, in_3) = (below(BOUND_0), below(BOUND_1), below(BOUND_2), below(BOUND_3));
+    // The reduced argument as numerator / denominator, one division for
+    // all intervals: (2t - 1)/(2 + t), (t - 1)/(t + 1), (t - 1.5)/(1 + 1.5 t),
+    // -1/t, and t itself (t / 1 is t) below 7/16.
+    let pick = |values: [T; 5]| {
+        let [v_0, v_1, v_2, v_3, v_inf] = values;
+        T::select(
+            in_0,
+            v_0,
+            T::select(in_1, v_1, T::select(in_2, v_2, T::select(in_3, v_3, v_inf))),
+        )
+    };
+    let two_t = T::splat(2.0) * t;
+    let numerator = pick([t, two_t - one, t - one, t - T::splat(1.5), T::splat(-1.0)]);
+    let denominator = pick([one, T::splat(2.0) + t, t + one, one + T::splat(1.5) * t, t]);
+    let x = numerator / denominator;
+    let z = x * x;
+    let w = z * z;
+    let [a_0, a_1, a_2, a_3, a_4, a_5, a_6, a_7, a_8, a_9, a_10] =
+        AT.map(|bits| T::splat(f64::from_bits(bits)));
+    let s1 = z * (a_0 + w * (a_2 + w * (a_4 + w * (a_6 + w * (a_8 + w * a_10)))));
+    let s2 = w * (a_1 + w * (a_3 + w * (a_5 + w * (a_7 + w * a_9))));
+    let centre = |parts: [u64; 4]| {
+        let [p_0, p_1, p_2, p_3] = parts.map(|bits| T::splat(f64::from_bits(bits)));
+        pick([T::splat(0.0), p_0, p_1, p_2, p_3])
+    };
+    let (hi, lo) = (centre(ATAN_HI), centre(ATAN_LO));
+    let centred = hi - ((x * (s1 + s2) - lo) - x);
+    let near_zero = x - x * (s1 + s2);
+    let polynomial = T::select(in_0, near_zero, centred);
+    // Below 2^-27 fdlibm returns t itself.
+    T::select(below(BOUND_TINY), t, polynomial)
+}
+
+/// `libm::atan2(y, x)` in each of four lanes: the general path on the
+/// vector, then `libm::atan2` for the lanes that need the slow path.
+#[inline(always)]
+pub fn atan2_f64x4(y: wide::f64x4, x: wide::f64x4) -> wide::f64x4 {
+    let (r, slow) = short_path(y, x);
+    if !slow.any() {
+        return r;
+    }
+    let mut r = r.to_array();
+    let lanes = r.iter_mut().zip(y.to_array()).zip(x.to_array()).zip(slow.to_array());
+    for (((r, y), x), slow) in lanes {
+        if slow.to_bits() != 0 {
+            *r = libm::atan2(y, x);
+        }
+    }
+    wide::f64x4::new(r)
+}
+
+#[cfg(test)]
+mod tests {
+    //! Against `libm::atan2` bit for bit, lane by lane, on every interval
+    //! of fdlibm's reduction, their bounds, every sign, and special values
+    //! in one lane of a vector.
+    use super::*;
+    use crate::lanes::F64x4;
+    use robodyn_testkit::Rng;
+
+    /// Values of every kind the slow path or an interval bound holds.
+    fn specials() -> [f64; 18] {
+        [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            5e-324,
+            -2.2e-308,
+            1e300,
+            -1e-300,
+            BOUND_0,
+            BOUND_1,
+            -BOUND_2,
+            BOUND_3,
+            BOUND_TINY,
+            RATIO,
+            1.0 / RATIO,
+        ]
+    }
+
+    /// A value of random sign and size `2^[-70, 70]`, or of the order of
+    /// an arm's coordinates, or an interval bound times `1 ± ulps`.
+    fn value(rng: &mut Rng) -> f64 {
+        let sign = if rng.uniform(0.0, 1.0) < 0.5 { -1.0 } else { 1.0 };
+        let kind = rng.uniform(0.0, 3.0);
+        let magnitude = if kind < 1.0 {
+            libm::exp2(rng.uniform(-70.0, 70.0))
+        } else if kind < 2.0 {
+            rng.uniform(0.0, 2.0)
+        } else {
+            let bounds = [BOUND_0, BOUND_1, BOUND_2, BOUND_3, BOUND_TINY, 1.0];
+            let bound = bounds[(rng.uniform(0.0, 6.0) as usize).min(5)];
+            bound * (1.0 + rng.uniform(-4.0, 4.0).round() * f64::EPSILON)
+        };
+        sign * magnitude
+    }
+
+    #[test]
+    fn every_fast_lane_is_libm_and_the_slow_lanes_are_mended() {
+        let mut rng = Rng::new(21);
+        let specials = specials();
+        let (mut fast, mut slow_lanes) = (0usize, 0usize);
+        let mut intervals = [0usize; 6];
+        for round in 0..100_000 {
+            let mut y: [f64; 4] = core::array::from_fn(|_| value(&mut rng));
+            let mut x: [f64; 4] = core::array::from_fn(|_| value(&mut rng));
+            // Ratios at an interval bound: y = bound * x, exactly or nearly.
+            if round % 3 == 0 {
+                y[1] = x[1] * value(&mut rng).abs();
+            }
+            if round % 2 == 0 {
+                let special = specials[(round / 2) % specials.len()];
+                match round % 4 {
+                    0 => y[round % 4] = special,
+                    _ => x[(round / 4) % 4] = special,
+                }
+            }
+            let lanes = F64x4::from_array(y).atan2(F64x4::from_array(x)).to_array();
+            let (_, slow) = short_path(wide::f64x4::new(y), wide::f64x4::new(x));
+            let slow = slow.to_array();
+            for lane in 0..4 {
+                let want = libm::atan2(y[lane], x[lane]);
+                let got = lanes[lane];
+                let same = got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan());
+                assert!(same, "atan2({:e}, {:e}) = {got:e}, libm {want:e}", y[lane], x[lane]);
+                // One number through the same path agrees with the lane.
+                let (one, one_slow) = short_path(y[lane], x[lane]);
+                assert_eq!(
+                    one_slow,
+                    slow[lane].to_bits() != 0,
+                    "mask of ({:e}, {:e})",
+                    y[lane],
+                    x[lane]
+                );
+                if one_slow {
+                    slow_lanes += 1;
+                    continue;
+                }
+                fast += 1;
+                assert_eq!(one.to_bits(), want.to_bits(), "one f64 ({:e}, {:e})", y[lane], x[lane]);
+                let t = (y[lane] / x[lane]).abs();
+                let bounds = [BOUND_TINY, BOUND_0, BOUND_1, BOUND_2, BOUND_3, f64::INFINITY];
+                intervals[bounds.iter().position(|b| t < *b).unwrap_or(5)] += 1;
+            }
+        }
+        assert!(fast > 300_000 && slow_lanes > 20_000, "{fast} fast, {slow_lanes} slow");
+        assert!(intervals.iter().all(|n| *n > 1_000), "lanes per interval {intervals:?}");
+    }
+
+    #[test]
+    fn the_slow_path_holds_exactly_the_special_lanes() {
+        // Ordinary arguments take the general path; each special value
+        // takes the slow path, wherever it is.
+        let ordinary = [0.3, -1.7, 2.5e-3, 40.0];
+        let (_, slow) =
+            short_path(wide::f64x4::new(ordinary), wide::f64x4::new([1.1, 0.2, -3.0, -0.5]));
+        assert!(!slow.any());
+        for special in [0.0, -0.0, f64::NAN, f64::INFINITY, 5e-324, 1e300] {
+            for lane in 0..4 {
+                let mut y = ordinary;
+                y[lane] = special;
+                let (_, slow) = short_path(wide::f64x4::new(y), wide::f64x4::splat(1.5));
+                assert_eq!(slow.to_bitmask(), 1 << lane, "{special:e} in lane {lane}");
+            }
+        }
+    }
+}
