@@ -16,10 +16,10 @@
 //! every state, where the `f64` `sin_cos` of that angle takes its slow path.
 //! `sin_cos_4` and `sin_cos_5` time `sin_cos_n` of that many joint angles
 //! alone: the floor under a batched pass of a function that takes them.
-//! `atan2` times `atan2` alone, one pair per `libm::atan2` call against
-//! four in one `F64x4::atan2`, the piece the inverse kinematics would run
-//! on lanes (the speed-up column of its second and fourth rows is over the
-//! first: one call per pair of random arguments).
+//! `atan2` and `hypot` time those alone, one pair per `libm` call against
+//! four in one `F64x4::atan2` or `F64x4::hypot`, pieces the inverse
+//! kinematics would run on lanes (the speed-up column of their second and
+//! fourth rows is over the first: one call per pair of random arguments).
 //! `storing f64 results alone` and `storing f32 results alone` write a
 //! value computed beforehand into a pool of the function's results: the
 //! floor that the memory sets under any variant that writes its results
@@ -371,12 +371,18 @@ fn sin_cos_variants<'a, const N: usize, const A: usize>(
     ]
 }
 
-/// `atan2` alone, of `(q2, q3)` of each state (random, as no branch
-/// predictor can learn them) and along a smooth path (`(sin, cos + 0.3)` of
-/// angles a thousandth of a turn apart, as the inverse kinematics of a path
-/// takes them): `libm::atan2` once per pair, which the inverse kinematics
-/// calls nine times a sample, against four pairs in one `F64x4::atan2`.
-fn atan2_variants<'a, const N: usize>(pool: &'a [common::State<N>]) -> Variants<'a> {
+/// A `libm` function of two arguments alone (`atan2`, `hypot`), of
+/// `(q2, q3)` of each state (random, as no branch predictor can learn
+/// them) and along a smooth path (`(sin, cos + 0.3)` of angles a thousandth
+/// of a turn apart, as the inverse kinematics of a path takes them): one
+/// pair per `libm` call, as the inverse kinematics calls them, against
+/// four pairs in one call on `F64x4` lanes (each a function item, not a
+/// pointer, so that it inlines as it would in the inverse kinematics).
+fn pair_variants<'a, const N: usize>(
+    pool: &'a [common::State<N>],
+    one: impl Fn(f64, f64) -> f64 + Copy + 'a,
+    four: impl Fn(F64x4, F64x4) -> F64x4 + Copy + 'a,
+) -> Variants<'a> {
     let random: Vec<(f64, f64)> = pool.iter().map(|s| (s.q[1 % N], s.q[2 % N])).collect();
     let smooth: Vec<(f64, f64)> = (0..pool.len())
         .map(|i| {
@@ -398,8 +404,8 @@ fn atan2_variants<'a, const N: usize>(pool: &'a [common::State<N>]) -> Variants<
     let one_per_call = |pairs: Vec<(f64, f64)>| -> Box<dyn FnMut() + 'a> {
         let mut out = vec![0.0; pairs.len()];
         Box::new(move || {
-            for ((y, x), out) in pairs.iter().zip(out.iter_mut()) {
-                *out = libm::atan2(*y, *x);
+            for ((a, b), out) in pairs.iter().zip(out.iter_mut()) {
+                *out = one(*a, *b);
             }
             black_box(&out);
         })
@@ -407,8 +413,8 @@ fn atan2_variants<'a, const N: usize>(pool: &'a [common::State<N>]) -> Variants<
     let on_lanes = |lanes: Vec<(F64x4, F64x4)>| -> Box<dyn FnMut() + 'a> {
         let mut out = vec![F64x4::default(); lanes.len()];
         Box::new(move || {
-            for ((y, x), out) in lanes.iter().zip(out.iter_mut()) {
-                *out = y.atan2(*x);
+            for ((a, b), out) in lanes.iter().zip(out.iter_mut()) {
+                *out = four(*a, *b);
             }
             black_box(&out);
         })
@@ -470,12 +476,13 @@ fn bench_robot<const N: usize, G>(
     let generic = common::generic::<N>(name);
     let pool = states::<N>(0x0ba7_c4e5);
     let functions =
-        ["inverse_dynamics", "mass_matrix", "gravity", "sin_cos_4", "sin_cos_5", "atan2"];
+        ["inverse_dynamics", "mass_matrix", "gravity", "sin_cos_4", "sin_cos_5", "atan2", "hypot"];
     for function in functions {
         let mut variants = match function {
             "sin_cos_4" => sin_cos_variants::<N, 4>(&pool),
             "sin_cos_5" => sin_cos_variants::<N, 5>(&pool),
-            "atan2" => atan2_variants::<N>(&pool),
+            "atan2" => pair_variants::<N>(&pool, libm::atan2, F64x4::atan2),
+            "hypot" => pair_variants::<N>(&pool, libm::hypot, F64x4::hypot),
             _ => variants(generated, &generic, function, &pool),
         };
         let mut group = c.benchmark_group(format!("{name}/{function}"));

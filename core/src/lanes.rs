@@ -382,10 +382,17 @@ lanes! {
 
 impl F64x4 {
     /// `atan2(self, x)` in each lane, `libm::atan2` bit for bit
-    /// ([`crate::atan2`]), as [`f64::atan2`] is `atan2(self, other)`.
+    /// ([`crate::libm_lanes`]), as [`f64::atan2`] is `atan2(self, other)`.
     #[inline(always)]
     pub fn atan2(self, x: Self) -> Self {
-        F64x4(crate::atan2::atan2_f64x4(self.0, x.0))
+        F64x4(crate::libm_lanes::atan2_f64x4(self.0, x.0))
+    }
+
+    /// `hypot(self, y)` in each lane, `libm::hypot` bit for bit
+    /// ([`crate::libm_lanes`]).
+    #[inline(always)]
+    pub fn hypot(self, y: Self) -> Self {
+        F64x4(crate::libm_lanes::hypot_f64x4(self.0, y.0))
     }
 }
 

@@ -36,7 +36,6 @@ extern crate alloc;
 extern crate std;
 
 pub mod articulated_body;
-pub mod atan2;
 pub mod base_parameters;
 pub mod body;
 pub mod crba;
@@ -49,6 +48,7 @@ pub mod inertia;
 pub mod kinematics;
 pub mod lanes;
 pub mod ldlt;
+pub mod libm_lanes;
 pub mod model;
 pub mod readable;
 pub mod real;

@@ -52,8 +52,10 @@ pub trait TrigOps:
     fn shl(a: Self::Bits, shift: u32) -> Self::Bits;
     /// `if_true` in the lanes where `mask` is set, `if_false` elsewhere
     /// (fdlibm's branches on the size of an argument, as on lanes:
-    /// [`crate::atan2`]).
+    /// [`crate::libm_lanes`]).
     fn select(mask: Self::Mask, if_true: Self, if_false: Self) -> Self;
+    /// `sqrt(x)`, correctly rounded (IEEE), as `libm::sqrt`.
+    fn sqrt(self) -> Self;
 }
 
 /// The methods both kinds of [`TrigOps`] take from the type's own of the
@@ -80,7 +82,7 @@ macro_rules! own_methods {
 }
 
 macro_rules! scalar_ops {
-    ($t:ty, $bits:ty) => {
+    ($t:ty, $bits:ty, $sqrt:path) => {
         impl TrigOps for $t {
             type Scalar = $t;
             type Bits = $bits;
@@ -119,6 +121,10 @@ macro_rules! scalar_ops {
                 a.wrapping_add(b)
             }
             #[inline(always)]
+            fn sqrt(self) -> Self {
+                $sqrt(self)
+            }
+            #[inline(always)]
             fn select(mask: bool, if_true: Self, if_false: Self) -> Self {
                 if mask {
                     if_true
@@ -130,8 +136,8 @@ macro_rules! scalar_ops {
     };
 }
 
-scalar_ops!(f64, u64);
-scalar_ops!(f32, u32);
+scalar_ops!(f64, u64, libm::sqrt);
+scalar_ops!(f32, u32, libm::sqrtf);
 
 macro_rules! vector_ops {
     ($t:ty, $scalar:ty, $bits:ty, $bits_scalar:ty) => {
@@ -174,6 +180,10 @@ macro_rules! vector_ops {
             #[inline(always)]
             fn wrapping_add(a: $bits, b: $bits) -> $bits {
                 a + b
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                <$t>::sqrt(self)
             }
             #[inline(always)]
             fn select(mask: Self, if_true: Self, if_false: Self) -> Self {

@@ -1,18 +1,23 @@
-//! `atan2` on SIMD lanes, bit for bit `libm::atan2` in every lane: the
-//! first piece of running the inverse kinematics on lanes, several path
-//! samples per pass as the dynamics are (issue 10; the inverse kinematics
-//! takes nine `atan2` a sample, README "Batches of states").
+//! `libm`'s functions on SIMD lanes, bit for bit what `libm` gives in
+//! every lane: the pieces of running the inverse kinematics on lanes,
+//! several path samples per pass as the dynamics are (issue 10; the
+//! inverse kinematics takes nine `atan2` and two `hypot` a sample, README
+//! "Batches of states").
 //!
-//! `libm::atan2` is fdlibm's `e_atan2.c` and `s_atan.c`: reduce `|y/x|` to
-//! one of five intervals by its size, a rational step onto `[-7/16, 7/16]`,
-//! one odd polynomial of degree 22, and `atan` of the interval's centre
-//! added back in two parts. Every branch of it is on the size of `|y/x|` or
-//! on signs, so on lanes each branch becomes a select ([`TrigOps::select`])
-//! and each lane runs exactly the operations one call runs, with no fused
-//! multiply-add: the same bits. What is not such a branch (a zero, an
-//! infinity or NaN, a subnormal or `|y/x|` beyond `2^±63`, where fdlibm
-//! returns a constant or avoids an underflow) is the slow path, and
-//! [`atan2_f64x4`] gives those lanes `libm::atan2` itself.
+//! Each is `libm`'s (fdlibm's, musl's) own algorithm with its branches on
+//! the size of the arguments as selects ([`TrigOps::select`]), so each lane
+//! runs exactly the operations one call runs, with no fused multiply-add:
+//! the same bits. What is not such a branch (a zero, an infinity or NaN, a
+//! subnormal, arguments of very different sizes, where `libm` returns early
+//! or rescales) is the slow path: the vector functions ([`atan2_f64x4`],
+//! [`hypot_f64x4`]) give those lanes `libm` itself.
+//!
+//! - `atan2`: fdlibm's `e_atan2.c` and `s_atan.c`. Reduce `t = |y/x|` to
+//!   one of five intervals by its size, a rational step onto
+//!   `[-7/16, 7/16]`, one odd polynomial of degree 22, `atan` of the
+//!   interval's centre added back in two parts, then the quadrant.
+//! - `hypot`: musl's, `sqrt(x^2 + y^2)` with each square split exactly in
+//!   two parts (Dekker), `|x| >= |y|` arranged first.
 
 use crate::trig_ops::TrigOps;
 
@@ -68,7 +73,7 @@ const BOUND_3: f64 = 2.4375;
 /// lanes that need the slow path instead (their result is not to be used).
 /// Every other lane is `libm::atan2(y, x)` bit for bit.
 #[inline(always)]
-pub fn short_path<T: TrigOps<Scalar = f64>>(y: T, x: T) -> (T, T::Mask) {
+pub fn atan2_short_path<T: TrigOps<Scalar = f64>>(y: T, x: T) -> (T, T::Mask) {
     let (ax, ay) = (x.abs(), y.abs());
     // NaN fails every `<=`, so `not_le` catches it with infinities.
     let slow = ax.lt(T::splat(f64::from_bits(TINY)))
@@ -90,7 +95,7 @@ pub fn short_path<T: TrigOps<Scalar = f64>>(y: T, x: T) -> (T, T::Mask) {
 /// The sign bit of an `f64`.
 const SIGN: u64 = 1 << 63;
 
-/// fdlibm's `atan(t)` for a normal `t` in `[2^-64, 2^64]`, its interval
+/// fdlibm's `atan(t)` for a normal `t` in `[2^-63, 2^63]`, its interval
 /// branches as selects (`s_atan.c`; `t` positive, so its sign step drops).
 #[inline(always)]
 fn atan_of_positive<T: TrigOps<Scalar = f64>>(t: T) -> T {
@@ -114,14 +119,14 @@ fn atan_of_positive<T: TrigOps<Scalar = f64>>(t: T) -> T {
     let x = numerator / denominator;
     let z = x * x;
     let w = z * z;
-    let [a_0, a_1, a_2, a_3, a_4, a_5, a_6, a_7, a_8, a_9, a_10] =
-        AT.map(|bits| T::splat(f64::from_bits(bits)));
-    let s1 = z * (a_0 + w * (a_2 + w * (a_4 + w * (a_6 + w * (a_8 + w * a_10)))));
-    let s2 = w * (a_1 + w * (a_3 + w * (a_5 + w * (a_7 + w * a_9))));
-    let centre = |parts: [u64; 4]| {
-        let [p_0, p_1, p_2, p_3] = parts.map(|bits| T::splat(f64::from_bits(bits)));
-        pick([T::splat(0.0), p_0, p_1, p_2, p_3])
-    };
+    // (Constants splat where they are used: an array of vectors built
+    // first cost the default target about 7 % of the function.)
+    let c = |bits: u64| T::splat(f64::from_bits(bits));
+    let [a_0, a_1, a_2, a_3, a_4, a_5, a_6, a_7, a_8, a_9, a_10] = AT;
+    let s1 = z * (c(a_0) + w * (c(a_2) + w * (c(a_4) + w * (c(a_6) + w * (c(a_8) + w * c(a_10))))));
+    let s2 = w * (c(a_1) + w * (c(a_3) + w * (c(a_5) + w * (c(a_7) + w * c(a_9)))));
+    let centre =
+        |[p_0, p_1, p_2, p_3]: [u64; 4]| pick([T::splat(0.0), c(p_0), c(p_1), c(p_2), c(p_3)]);
     let (hi, lo) = (centre(ATAN_HI), centre(ATAN_LO));
     let centred = hi - ((x * (s1 + s2) - lo) - x);
     let near_zero = x - x * (s1 + s2);
@@ -134,15 +139,75 @@ fn atan_of_positive<T: TrigOps<Scalar = f64>>(t: T) -> T {
 /// vector, then `libm::atan2` for the lanes that need the slow path.
 #[inline(always)]
 pub fn atan2_f64x4(y: wide::f64x4, x: wide::f64x4) -> wide::f64x4 {
-    let (r, slow) = short_path(y, x);
+    mend_slow_lanes(atan2_short_path(y, x), y, x, libm::atan2)
+}
+
+/// musl's `hypot` splits a square in two exact parts with this (`2^27 + 1`).
+const SPLIT: f64 = 134_217_729.0;
+
+/// `2^511` and `2^-450`: musl's `hypot` rescales `x` and `y` from `|x|`
+/// beyond the first or `|y|` below the second (`|x| >= |y|`).
+const HYPOT_LARGE: u64 = (0x3ff + 511) << 52;
+const HYPOT_SMALL: u64 = (0x3ff - 450) << 52;
+/// `2^64`: musl's `hypot` returns `|x| + |y|` where the exponents differ by
+/// more than 64.
+const HYPOT_RATIO: f64 = 18_446_744_073_709_551_616.0;
+
+/// `x^2` as `hi + lo` exactly (musl's `sq`: Dekker's split of `x`).
+#[inline(always)]
+fn square_parts<T: TrigOps<Scalar = f64>>(x: T) -> (T, T) {
+    let xc = x * T::splat(SPLIT);
+    let xh = x - xc + xc;
+    let xl = x - xh;
+    let hi = x * x;
+    let lo = xh * xh - hi + T::splat(2.0) * xh * xl + xl * xl;
+    (hi, lo)
+}
+
+/// `hypot(x, y)` of each lane on the general path, and the mask of the
+/// lanes that need the slow path instead (their result is not to be used).
+/// Every other lane is `libm::hypot(x, y)` bit for bit.
+#[inline(always)]
+pub fn hypot_short_path<T: TrigOps<Scalar = f64>>(x: T, y: T) -> (T, T::Mask) {
+    let (ax, ay) = (x.abs(), y.abs());
+    // |x| >= |y| (musl compares the bits, which order as the values do).
+    let swap = ax.lt(ay);
+    let (large, small) = (T::select(swap, ay, ax), T::select(swap, ax, ay));
+    // Where musl returns early (NaN, infinities, a zero, exponents more
+    // than 64 apart) or rescales, and subnormals, which these bounds
+    // exclude. NaN fails every `<=`, so `not_le` catches it.
+    let slow = large.not_le(T::splat(f64::from_bits(HYPOT_LARGE)))
+        | small.lt(T::splat(f64::from_bits(HYPOT_SMALL)))
+        | large.not_le(small * T::splat(HYPOT_RATIO));
+    let (hx, lx) = square_parts(large);
+    let (hy, ly) = square_parts(small);
+    // musl: `z * sqrt(...)` with `z = 1` unless it rescaled.
+    (T::sqrt(ly + lx + hy + hx), slow)
+}
+
+/// `libm::hypot(x, y)` in each of four lanes: the general path on the
+/// vector, then `libm::hypot` for the lanes that need the slow path.
+#[inline(always)]
+pub fn hypot_f64x4(x: wide::f64x4, y: wide::f64x4) -> wide::f64x4 {
+    mend_slow_lanes(hypot_short_path(x, y), x, y, libm::hypot)
+}
+
+/// `r`, with `f(a, b)` in the lanes that `slow` marks.
+#[inline(always)]
+fn mend_slow_lanes(
+    (r, slow): (wide::f64x4, wide::f64x4),
+    a: wide::f64x4,
+    b: wide::f64x4,
+    f: fn(f64, f64) -> f64,
+) -> wide::f64x4 {
     if !slow.any() {
         return r;
     }
     let mut r = r.to_array();
-    let lanes = r.iter_mut().zip(y.to_array()).zip(x.to_array()).zip(slow.to_array());
-    for (((r, y), x), slow) in lanes {
+    let lanes = r.iter_mut().zip(a.to_array()).zip(b.to_array()).zip(slow.to_array());
+    for (((r, a), b), slow) in lanes {
         if slow.to_bits() != 0 {
-            *r = libm::atan2(y, x);
+            *r = f(a, b);
         }
     }
     wide::f64x4::new(r)
@@ -150,9 +215,10 @@ pub fn atan2_f64x4(y: wide::f64x4, x: wide::f64x4) -> wide::f64x4 {
 
 #[cfg(test)]
 mod tests {
-    //! Against `libm::atan2` bit for bit, lane by lane, on every interval
-    //! of fdlibm's reduction, their bounds, every sign, and special values
-    //! in one lane of a vector.
+    //! Against `libm` bit for bit, lane by lane: `atan2` on every interval
+    //! of fdlibm's reduction, their bounds and every sign, `hypot` on
+    //! either order and every size, both with special values in one lane
+    //! of a vector.
     use super::*;
     use crate::lanes::F64x4;
     use robodyn_testkit::Rng;
@@ -219,7 +285,7 @@ mod tests {
                 }
             }
             let lanes = F64x4::from_array(y).atan2(F64x4::from_array(x)).to_array();
-            let (_, slow) = short_path(wide::f64x4::new(y), wide::f64x4::new(x));
+            let (_, slow) = atan2_short_path(wide::f64x4::new(y), wide::f64x4::new(x));
             let slow = slow.to_array();
             for lane in 0..4 {
                 let want = libm::atan2(y[lane], x[lane]);
@@ -227,7 +293,7 @@ mod tests {
                 let same = got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan());
                 assert!(same, "atan2({:e}, {:e}) = {got:e}, libm {want:e}", y[lane], x[lane]);
                 // One number through the same path agrees with the lane.
-                let (one, one_slow) = short_path(y[lane], x[lane]);
+                let (one, one_slow) = atan2_short_path(y[lane], x[lane]);
                 assert_eq!(
                     one_slow,
                     slow[lane].to_bits() != 0,
@@ -256,15 +322,54 @@ mod tests {
         // takes the slow path, wherever it is.
         let ordinary = [0.3, -1.7, 2.5e-3, 40.0];
         let (_, slow) =
-            short_path(wide::f64x4::new(ordinary), wide::f64x4::new([1.1, 0.2, -3.0, -0.5]));
+            atan2_short_path(wide::f64x4::new(ordinary), wide::f64x4::new([1.1, 0.2, -3.0, -0.5]));
         assert!(!slow.any());
         for special in [0.0, -0.0, f64::NAN, f64::INFINITY, 5e-324, 1e300] {
             for lane in 0..4 {
                 let mut y = ordinary;
                 y[lane] = special;
-                let (_, slow) = short_path(wide::f64x4::new(y), wide::f64x4::splat(1.5));
+                let (_, slow) = atan2_short_path(wide::f64x4::new(y), wide::f64x4::splat(1.5));
                 assert_eq!(slow.to_bitmask(), 1 << lane, "{special:e} in lane {lane}");
             }
         }
+    }
+
+    #[test]
+    fn hypot_lanes_are_libm() {
+        let mut rng = Rng::new(22);
+        let specials = specials();
+        let (mut fast, mut slow_lanes, mut swapped) = (0usize, 0usize, 0usize);
+        for round in 0..100_000 {
+            let mut x: [f64; 4] = core::array::from_fn(|_| value(&mut rng));
+            let mut y: [f64; 4] = core::array::from_fn(|_| value(&mut rng));
+            if round % 2 == 0 {
+                let special = specials[(round / 2) % specials.len()];
+                match round % 4 {
+                    0 => y[round % 4] = special,
+                    _ => x[(round / 4) % 4] = special,
+                }
+            }
+            let lanes = F64x4::from_array(x).hypot(F64x4::from_array(y)).to_array();
+            let (_, slow) = hypot_short_path(wide::f64x4::new(x), wide::f64x4::new(y));
+            let slow = slow.to_array();
+            for lane in 0..4 {
+                let (a, b) = (x[lane], y[lane]);
+                let want = libm::hypot(a, b);
+                let got = lanes[lane];
+                let same = got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan());
+                assert!(same, "hypot({a:e}, {b:e}) = {got:e}, libm {want:e}");
+                let (one, one_slow) = hypot_short_path(a, b);
+                assert_eq!(one_slow, slow[lane].to_bits() != 0, "mask of ({a:e}, {b:e})");
+                if one_slow {
+                    slow_lanes += 1;
+                    continue;
+                }
+                fast += 1;
+                swapped += usize::from(a.abs() < b.abs());
+                assert_eq!(one.to_bits(), want.to_bits(), "one f64 ({a:e}, {b:e})");
+            }
+        }
+        assert!(fast > 200_000 && slow_lanes > 20_000, "{fast} fast, {slow_lanes} slow");
+        assert!(swapped > fast / 3 && swapped < 2 * fast / 3, "{swapped} of {fast} swapped");
     }
 }
