@@ -1,10 +1,11 @@
 //! The operations the `sin_cos` kernels ([`crate::trig`],
-//! [`crate::trig_f32`]) are written in, on one number (`f64`, `f32`) and on
-//! `wide`'s SIMD vectors of them (`f64x4`, `f32x8`): so each kernel is
-//! written once, and a vector runs each lane through exactly the operations
-//! one number goes through (IEEE arithmetic lane by lane, no fused
-//! multiply-add), which is what makes a batch bit-identical to one call per
-//! state.
+//! [`crate::trig_f32`]) and `libm`'s `atan2` and `hypot` on lanes
+//! ([`crate::libm_lanes`]) are written in, on one number (`f64`, `f32`)
+//! and on `wide`'s SIMD vectors of them (`f64x4`, `f32x8`): so each kernel
+//! is written once, and a vector runs each lane through exactly the
+//! operations one number goes through (IEEE arithmetic lane by lane, no
+//! fused multiply-add), which is what makes a batch bit-identical to one
+//! call per state.
 //!
 //! (Before, the lanes ran the scalar kernel on arrays, each angle's vector
 //! stored to the stack and its results loaded back: the same arithmetic,
