@@ -46,8 +46,9 @@ const AT: [u64; 11] = [
     0x3F90_AD3A_E322_DA11,
 ];
 
-/// `pi` (`0x400921FB54442D18`) and `pi - PI` (fdlibm's `pi_lo`).
+/// `pi` (`0x400921FB54442D18`).
 const PI: f64 = core::f64::consts::PI;
+/// `pi - PI` (fdlibm's `pi_lo`).
 const PI_LO: u64 = 0x3CA1_A626_3314_5C07;
 
 /// The slow path's bounds, `2^-900` and `2^900`: within them both `|x|`
@@ -264,55 +265,75 @@ mod tests {
         sign * magnitude
     }
 
-    #[test]
-    fn every_fast_lane_is_libm_and_the_slow_lanes_are_mended() {
-        let mut rng = Rng::new(21);
+    /// Lanes of a vector function against `libm`, over 100,000 random
+    /// vectors (a special value in one lane of every other one, and a
+    /// ratio of the second lane's pair near an interval bound in every
+    /// third): each lane bit for bit `libm`, one `f64` through the short
+    /// path agreeing with the vector's mask, and where it takes the general
+    /// path, `libm` too. `fast_lane` sees the arguments of each such lane;
+    /// returns the counts of fast and slow lanes.
+    fn against_libm(
+        seed: u64,
+        lanes: fn(F64x4, F64x4) -> F64x4,
+        short_path: fn(wide::f64x4, wide::f64x4) -> (wide::f64x4, wide::f64x4),
+        one_short_path: fn(f64, f64) -> (f64, bool),
+        libm: fn(f64, f64) -> f64,
+        mut fast_lane: impl FnMut(f64, f64),
+    ) -> (usize, usize) {
+        let mut rng = Rng::new(seed);
         let specials = specials();
         let (mut fast, mut slow_lanes) = (0usize, 0usize);
-        let mut intervals = [0usize; 6];
         for round in 0..100_000 {
-            let mut y: [f64; 4] = core::array::from_fn(|_| value(&mut rng));
-            let mut x: [f64; 4] = core::array::from_fn(|_| value(&mut rng));
-            // Ratios at an interval bound: y = bound * x, exactly or nearly.
+            let mut a: [f64; 4] = core::array::from_fn(|_| value(&mut rng));
+            let mut b: [f64; 4] = core::array::from_fn(|_| value(&mut rng));
             if round % 3 == 0 {
-                y[1] = x[1] * value(&mut rng).abs();
+                a[1] = b[1] * value(&mut rng).abs();
             }
             if round % 2 == 0 {
                 let special = specials[(round / 2) % specials.len()];
+                let lane = (round / 4) % 4;
                 match round % 4 {
-                    0 => y[round % 4] = special,
-                    _ => x[(round / 4) % 4] = special,
+                    0 => a[lane] = special,
+                    _ => b[lane] = special,
                 }
             }
-            let lanes = F64x4::from_array(y).atan2(F64x4::from_array(x)).to_array();
-            let (_, slow) = atan2_short_path(wide::f64x4::new(y), wide::f64x4::new(x));
-            let slow = slow.to_array();
+            let got = lanes(F64x4::from_array(a), F64x4::from_array(b)).to_array();
+            let slow = short_path(wide::f64x4::new(a), wide::f64x4::new(b)).1.to_array();
             for lane in 0..4 {
-                let want = libm::atan2(y[lane], x[lane]);
-                let got = lanes[lane];
+                let (a, b) = (a[lane], b[lane]);
+                let (want, got) = (libm(a, b), got[lane]);
                 let same = got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan());
-                assert!(same, "atan2({:e}, {:e}) = {got:e}, libm {want:e}", y[lane], x[lane]);
-                // One number through the same path agrees with the lane.
-                let (one, one_slow) = atan2_short_path(y[lane], x[lane]);
-                assert_eq!(
-                    one_slow,
-                    slow[lane].to_bits() != 0,
-                    "mask of ({:e}, {:e})",
-                    y[lane],
-                    x[lane]
-                );
+                assert!(same, "({a:e}, {b:e}) gives {got:e}, libm {want:e}");
+                let (one, one_slow) = one_short_path(a, b);
+                assert_eq!(one_slow, slow[lane].to_bits() != 0, "mask of ({a:e}, {b:e})");
                 if one_slow {
                     slow_lanes += 1;
                     continue;
                 }
                 fast += 1;
-                assert_eq!(one.to_bits(), want.to_bits(), "one f64 ({:e}, {:e})", y[lane], x[lane]);
-                let t = (y[lane] / x[lane]).abs();
-                let bounds = [BOUND_TINY, BOUND_0, BOUND_1, BOUND_2, BOUND_3, f64::INFINITY];
-                intervals[bounds.iter().position(|b| t < *b).unwrap_or(5)] += 1;
+                assert_eq!(one.to_bits(), want.to_bits(), "one f64 ({a:e}, {b:e})");
+                fast_lane(a, b);
             }
         }
-        assert!(fast > 300_000 && slow_lanes > 20_000, "{fast} fast, {slow_lanes} slow");
+        (fast, slow_lanes)
+    }
+
+    #[test]
+    fn every_fast_lane_is_libm_and_the_slow_lanes_are_mended() {
+        let mut intervals = [0usize; 6];
+        let (fast, slow) = against_libm(
+            21,
+            F64x4::atan2,
+            atan2_short_path,
+            atan2_short_path,
+            libm::atan2,
+            |y, x| {
+                let t = (y / x).abs();
+                let bounds = [BOUND_TINY, BOUND_0, BOUND_1, BOUND_2, BOUND_3, f64::INFINITY];
+                intervals[bounds.iter().position(|b| t < *b).unwrap_or(5)] += 1;
+            },
+        );
+        assert!(fast > 300_000 && slow > 20_000, "{fast} fast, {slow} slow");
         assert!(intervals.iter().all(|n| *n > 1_000), "lanes per interval {intervals:?}");
     }
 
@@ -336,40 +357,18 @@ mod tests {
 
     #[test]
     fn hypot_lanes_are_libm() {
-        let mut rng = Rng::new(22);
-        let specials = specials();
-        let (mut fast, mut slow_lanes, mut swapped) = (0usize, 0usize, 0usize);
-        for round in 0..100_000 {
-            let mut x: [f64; 4] = core::array::from_fn(|_| value(&mut rng));
-            let mut y: [f64; 4] = core::array::from_fn(|_| value(&mut rng));
-            if round % 2 == 0 {
-                let special = specials[(round / 2) % specials.len()];
-                match round % 4 {
-                    0 => y[round % 4] = special,
-                    _ => x[(round / 4) % 4] = special,
-                }
-            }
-            let lanes = F64x4::from_array(x).hypot(F64x4::from_array(y)).to_array();
-            let (_, slow) = hypot_short_path(wide::f64x4::new(x), wide::f64x4::new(y));
-            let slow = slow.to_array();
-            for lane in 0..4 {
-                let (a, b) = (x[lane], y[lane]);
-                let want = libm::hypot(a, b);
-                let got = lanes[lane];
-                let same = got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan());
-                assert!(same, "hypot({a:e}, {b:e}) = {got:e}, libm {want:e}");
-                let (one, one_slow) = hypot_short_path(a, b);
-                assert_eq!(one_slow, slow[lane].to_bits() != 0, "mask of ({a:e}, {b:e})");
-                if one_slow {
-                    slow_lanes += 1;
-                    continue;
-                }
-                fast += 1;
-                swapped += usize::from(a.abs() < b.abs());
-                assert_eq!(one.to_bits(), want.to_bits(), "one f64 ({a:e}, {b:e})");
-            }
-        }
-        assert!(fast > 200_000 && slow_lanes > 20_000, "{fast} fast, {slow_lanes} slow");
+        let mut swapped = 0usize;
+        let (fast, slow) = against_libm(
+            22,
+            F64x4::hypot,
+            hypot_short_path,
+            hypot_short_path,
+            libm::hypot,
+            |x, y| {
+                swapped += usize::from(x.abs() < y.abs());
+            },
+        );
+        assert!(fast > 200_000 && slow > 20_000, "{fast} fast, {slow} slow");
         assert!(swapped > fast / 3 && swapped < 2 * fast / 3, "{swapped} of {fast} swapped");
     }
 }
