@@ -16,10 +16,11 @@
 //! every state, where the `f64` `sin_cos` of that angle takes its slow path.
 //! `sin_cos_4` and `sin_cos_5` time `sin_cos_n` of that many joint angles
 //! alone: the floor under a batched pass of a function that takes them.
-//! `atan2` and `hypot` time those alone, one pair per `libm` call against
-//! four in one `F64x4::atan2` or `F64x4::hypot`, pieces the inverse
-//! kinematics would run on lanes (the speed-up column of their second and
-//! fourth rows is over the first: one call per pair of random arguments).
+//! `atan2`, `hypot` and `sincos` time those alone, one call of `libm` per
+//! pair (angle) against four in one `F64x4::atan2`, `F64x4::hypot` or
+//! `F64x4::libm_sincos`, pieces the inverse kinematics would run on lanes
+//! (the speed-up column of their second and fourth rows is over the first:
+//! one call per random argument).
 //! `storing f64 results alone` and `storing f32 results alone` write a
 //! value computed beforehand into a pool of the function's results: the
 //! floor that the memory sets under any variant that writes its results
@@ -428,6 +429,47 @@ fn pair_variants<'a, const N: usize>(
     ]
 }
 
+/// `sincos` alone, of joint 2 of each state (random) and along a smooth
+/// path (`3 sin` of angles a thousandth of a turn apart, so within
+/// `[-3, 3]` as the inverse kinematics' angles are): one angle per
+/// `libm::sincos` call against four in one `F64x4::libm_sincos`.
+fn sincos_variants<const N: usize>(pool: &[common::State<N>]) -> Variants<'_> {
+    let random: Vec<f64> = pool.iter().map(|s| s.q[1 % N]).collect();
+    let smooth: Vec<f64> =
+        (0..pool.len()).map(|i| 3.0 * (i as f64 * std::f64::consts::TAU / 1000.0).sin()).collect();
+    let lanes = |angles: &[f64]| -> Vec<F64x4> {
+        angles
+            .chunks(4)
+            .map(|c| F64x4::from_array(std::array::from_fn(|l| c.get(l).copied().unwrap_or(0.5))))
+            .collect()
+    };
+    let one_per_call = |angles: Vec<f64>| -> Box<dyn FnMut()> {
+        let mut out = vec![(0.0, 0.0); angles.len()];
+        Box::new(move || {
+            for (a, out) in angles.iter().zip(out.iter_mut()) {
+                *out = libm::sincos(*a);
+            }
+            black_box(&out);
+        })
+    };
+    let on_lanes = |lanes: Vec<F64x4>| -> Box<dyn FnMut()> {
+        let mut out = vec![(F64x4::default(), F64x4::default()); lanes.len()];
+        Box::new(move || {
+            for (a, out) in lanes.iter().zip(out.iter_mut()) {
+                *out = a.libm_sincos();
+            }
+            black_box(&out);
+        })
+    };
+    let (random_lanes, smooth_lanes) = (lanes(&random), lanes(&smooth));
+    vec![
+        ("libm, one angle per call, random", one_per_call(random)),
+        ("F64x4, random", on_lanes(random_lanes)),
+        ("libm, one angle per call, along a path", one_per_call(smooth)),
+        ("F64x4, along a path", on_lanes(smooth_lanes)),
+    ]
+}
+
 /// `q` with its middle joint at pi in every state.
 fn held_at_pi<const N: usize>(q: &[SVector<f64, N>]) -> Vec<SVector<f64, N>> {
     q.iter()
@@ -475,14 +517,23 @@ fn bench_robot<const N: usize, G>(
 {
     let generic = common::generic::<N>(name);
     let pool = states::<N>(0x0ba7_c4e5);
-    let functions =
-        ["inverse_dynamics", "mass_matrix", "gravity", "sin_cos_4", "sin_cos_5", "atan2", "hypot"];
+    let functions = [
+        "inverse_dynamics",
+        "mass_matrix",
+        "gravity",
+        "sin_cos_4",
+        "sin_cos_5",
+        "atan2",
+        "hypot",
+        "sincos",
+    ];
     for function in functions {
         let mut variants = match function {
             "sin_cos_4" => sin_cos_variants::<N, 4>(&pool),
             "sin_cos_5" => sin_cos_variants::<N, 5>(&pool),
             "atan2" => pair_variants::<N>(&pool, libm::atan2, F64x4::atan2),
             "hypot" => pair_variants::<N>(&pool, libm::hypot, F64x4::hypot),
+            "sincos" => sincos_variants::<N>(&pool),
             _ => variants(generated, &generic, function, &pool),
         };
         let mut group = c.benchmark_group(format!("{name}/{function}"));

@@ -394,6 +394,22 @@ impl F64x4 {
     pub fn hypot(self, y: Self) -> Self {
         F64x4(crate::libm_lanes::hypot_f64x4(self.0, y.0))
     }
+
+    /// `(sin, cos)` of each lane, `libm::sincos` bit for bit
+    /// ([`crate::libm_lanes`]). ([`crate::Real::sin_cos`] is robodyn's own
+    /// kernel, which the dynamics take: within 1 ulp of this.)
+    #[inline(always)]
+    pub fn libm_sincos(self) -> (Self, Self) {
+        let (sin, cos) = crate::libm_lanes::sincos_f64x4(self.0);
+        (F64x4(sin), F64x4(cos))
+    }
+
+    /// Each lane to the nearest integer, halves away from zero:
+    /// `libm::round` bit for bit.
+    #[inline(always)]
+    pub fn round(self) -> Self {
+        F64x4(self.0.round())
+    }
 }
 
 lanes! {

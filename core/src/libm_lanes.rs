@@ -1,8 +1,8 @@
 //! `libm`'s functions on SIMD lanes, bit for bit what `libm` gives in
 //! every lane: the pieces of running the inverse kinematics on lanes,
 //! several path samples per pass as the dynamics are (issue 10; the
-//! inverse kinematics takes nine `atan2` and two `hypot` a sample, README
-//! "Batches of states").
+//! inverse kinematics takes nine `atan2`, two `hypot` and three `sincos` a
+//! sample, README "Batches of states").
 //!
 //! Each is `libm`'s (fdlibm's, musl's) own algorithm with its branches on
 //! the size of the arguments as selects ([`TrigOps::select`]), so each lane
@@ -10,7 +10,7 @@
 //! the same bits. What is not such a branch (a zero, an infinity or NaN, a
 //! subnormal, arguments of very different sizes, where `libm` returns early
 //! or rescales) is the slow path: the vector functions ([`atan2_f64x4`],
-//! [`hypot_f64x4`]) give those lanes `libm` itself.
+//! [`hypot_f64x4`], [`sincos_f64x4`]) give those lanes `libm` itself.
 //!
 //! - `atan2`: fdlibm's `e_atan2.c` and `s_atan.c`. Reduce `t = |y/x|` to
 //!   one of five intervals by its size, a rational step onto
@@ -18,6 +18,13 @@
 //!   interval's centre added back in two parts, then the quadrant.
 //! - `hypot`: musl's, `sqrt(x^2 + y^2)` with each square split exactly in
 //!   two parts (Dekker), `|x| >= |y|` arranged first.
+//! - `sincos`: fdlibm's `rem_pio2` (its choice of reduction by the size of
+//!   the argument, up to three rounds) and its `__kernel_sin` and
+//!   `__kernel_cos`, which robodyn's own `sin_cos` shares
+//!   ([`crate::trig`]).
+//!
+//! (`round`, the last `libm` function the inverse kinematics takes, is
+//! [`TrigOps::round`]: `wide`'s rounds halves away from zero as `libm`'s.)
 
 use crate::trig_ops::TrigOps;
 
@@ -214,6 +221,97 @@ fn mend_slow_lanes(
     wide::f64x4::new(r)
 }
 
+/// fdlibm's `rem_pio2`: `pi/2 - PIO2_1 - PIO2_2` (the tail of its second
+/// round; robodyn's own [`crate::trig::sin_cos`] takes no such round).
+const PIO2_2T: f64 = f64::from_bits(0x3BA3_198A_2E03_7073);
+/// The exponent bits of an `f64`.
+const EXPONENT: u64 = 0x7ff << 52;
+
+/// `libm::sincos(x)` of each lane, `(sin, cos)`, on the general path, and
+/// the mask of the lanes that need the slow path instead (`|x|` from
+/// `2^20 pi/2`, infinities and NaN, where `libm` reduces by Payne–Hanek or
+/// returns NaN; their results are not to be used). Every other lane is
+/// `libm::sincos(x)` bit for bit.
+///
+/// fdlibm's `rem_pio2` picks the reduction by the high word of `|x|`:
+/// none below pi/4 (and the unreduced kernel), `x -/+ k pi/2` with `k`
+/// from four fixed bounds up to 9 pi/4 (one round of two parts of pi/2),
+/// and otherwise (and next to pi/2, pi, 3 pi/2 and 2 pi, where that
+/// cancels) `k = rint(x 2/pi)` with up to three rounds, the next taken
+/// where the previous one lost more than 16 (then 49) bits. All of it is
+/// computed in every lane and selected; the high-word tests are tests of
+/// `|x|` against the doubles those high words begin.
+#[inline(always)]
+pub fn sincos_short_path<T: TrigOps<Scalar = f64>>(x: T) -> (T, T, T::Mask) {
+    use crate::trig::{in_quadrant, kernel_cos, kernel_sin, kernel_sin_unreduced};
+    use crate::trig::{nearest_quadrant, PIO2_1, PIO2_1T, PIO2_2, PIO2_3, PIO2_3T, ROUND};
+    let a = x.abs();
+    // fdlibm's `ix <= word` and `ix == word` for the high word `ix` of |x|.
+    let at_most = |word: u64| a.lt(T::splat(f64::from_bits((word + 1) << 32)));
+    let is = |word: u64| at_most(word) & !at_most(word - 1);
+    let unreduced = at_most(0x3fe9_21fb);
+    let tiny = at_most(0x3e46_a09d);
+    let slow = !at_most(0x4139_21fa);
+    let cancels = is(0x3ff9_21fb) | is(0x4009_21fb) | is(0x4012_d97c) | is(0x4019_21fb);
+    let by_bounds = at_most(0x401c_463b) & !cancels;
+    let one_of = |mask, k: f64, other: T| T::select(mask, T::splat(k), other);
+    let k = one_of(
+        at_most(0x4002_d97c),
+        1.0,
+        one_of(at_most(0x400f_6a7a), 2.0, one_of(at_most(0x4015_fdbc), 3.0, T::splat(4.0))),
+    );
+    let signed_k = T::from_bits(k.to_bits() | (x.to_bits() & T::splat_bits(SIGN)));
+    let k =
+        T::select(unreduced, T::splat(0.0), T::select(by_bounds, signed_k, nearest_quadrant(x).0));
+    let quadrant = (k + T::splat(ROUND)).to_bits();
+
+    // A round: `x - k pi/2` as `r - w`, `pi/2` in a part of 33 bits and its
+    // tail. Rounds two and three continue from the previous `r`.
+    let first = (x - k * T::splat(PIO2_1), k * T::splat(PIO2_1T));
+    let next = |(t, _): (T, T), part: f64, tail: f64| {
+        let w = k * T::splat(part);
+        let r = t - w;
+        (r, k * T::splat(tail) - ((t - r) - w))
+    };
+    let second = next(first, PIO2_2, PIO2_2T);
+    let third = next(second, PIO2_3, PIO2_3T);
+    // `ex - ey > bits`: `|r - w|` below `2^(ex - bits)`, `ex` the exponent of x.
+    let lost = |(r, w): (T, T), bits: u64| {
+        let bound =
+            T::wrapping_sub(a.to_bits() & T::splat_bits(EXPONENT), T::splat_bits(bits << 52));
+        (r - w).abs().lt(T::from_bits(bound))
+    };
+    let take_second = !by_bounds & lost(first, 16);
+    let take_third = take_second & lost(second, 49);
+    let choose = |mask, (r, w): (T, T), (r_else, w_else): (T, T)| {
+        (T::select(mask, r, r_else), T::select(mask, w, w_else))
+    };
+    let (r, w) = choose(take_third, third, choose(take_second, second, first));
+    let y0 = r - w;
+    let y1 = (r - y0) - w;
+
+    let s = T::select(unreduced, kernel_sin_unreduced(x), kernel_sin(y0, y1));
+    let (sin, cos) = in_quadrant(s, kernel_cos(y0, y1), quadrant);
+    (T::select(tiny, x, sin), T::select(tiny, T::splat(1.0), cos), slow)
+}
+
+/// `libm::sincos(x)` in each of four lanes: the general path on the
+/// vector, then `libm::sincos` for the lanes that need the slow path.
+#[inline(always)]
+pub fn sincos_f64x4(x: wide::f64x4) -> (wide::f64x4, wide::f64x4) {
+    let (sin, cos, slow) = sincos_short_path(x);
+    if !slow.any() {
+        return (sin, cos);
+    }
+    let (mut sin, mut cos) = (sin.to_array(), cos.to_array());
+    for (((s, c), x), slow) in sin.iter_mut().zip(&mut cos).zip(x.to_array()).zip(slow.to_array()) {
+        if slow.to_bits() != 0 {
+            (*s, *c) = libm::sincos(x);
+        }
+    }
+    (wide::f64x4::new(sin), wide::f64x4::new(cos))
+}
+
 #[cfg(test)]
 mod tests {
     //! Against `libm` bit for bit, lane by lane: `atan2` on every interval
@@ -370,5 +468,114 @@ mod tests {
         );
         assert!(fast > 200_000 && slow > 20_000, "{fast} fast, {slow} slow");
         assert!(swapped > fast / 3 && swapped < 2 * fast / 3, "{swapped} of {fast} swapped");
+    }
+
+    /// Arguments of `sincos` of every kind `rem_pio2` tells apart, each
+    /// with its kind (the high word of `|x|` against fdlibm's own bounds,
+    /// written here as `libm` writes them): below pi/4 (tiny or not),
+    /// each of the four fixed reductions up to 9 pi/4, next to pi/2, pi,
+    /// 3 pi/2, 2 pi (where `libm` takes the medium case), the medium case
+    /// and beyond it.
+    fn sincos_argument(rng: &mut Rng) -> f64 {
+        let sign = if rng.uniform(0.0, 1.0) < 0.5 { -1.0 } else { 1.0 };
+        let ulps = rng.uniform(-4.0, 4.0).round();
+        let near = |x: f64| f64::from_bits((x.to_bits() as i64 + ulps as i64) as u64);
+        let kind = rng.uniform(0.0, 5.0);
+        let magnitude = if kind < 1.0 {
+            rng.uniform(0.0, 10.0)
+        } else if kind < 2.0 {
+            libm::exp2(rng.uniform(-40.0, 23.0))
+        } else if kind < 3.0 {
+            // The double nearest a multiple of pi/2: the medium case's
+            // second and third rounds.
+            let k = libm::exp2(rng.uniform(0.0, 20.0)).round();
+            near(k * core::f64::consts::FRAC_PI_2)
+        } else if kind < 3.5 {
+            near(rng.uniform(1.0, 8.0).round() * core::f64::consts::FRAC_PI_2)
+        } else if kind < 4.0 {
+            // Within 2^-10 to 2^-50 of a multiple of pi/2, relatively: the
+            // second round alone or the third, at every bound between them.
+            let k = libm::exp2(rng.uniform(0.0, 20.0)).round();
+            let multiple = k * core::f64::consts::FRAC_PI_2;
+            multiple * (1.0 + libm::exp2(-rng.uniform(10.0, 50.0)))
+        } else {
+            let words = [
+                0x3e46_a09e,
+                0x3fe9_21fb,
+                0x3fe9_21fc,
+                0x3ff9_21fb,
+                0x3ff9_21fc,
+                0x4002_d97c,
+                0x4002_d97d,
+                0x4009_21fb,
+                0x4009_21fc,
+                0x400f_6a7a,
+                0x400f_6a7b,
+                0x4012_d97c,
+                0x4012_d97d,
+                0x4015_fdbc,
+                0x4015_fdbd,
+                0x4019_21fb,
+                0x4019_21fc,
+                0x401c_463b,
+                0x401c_463c,
+                0x4139_21fb,
+            ];
+            let word: u64 = words[(rng.uniform(0.0, words.len() as f64) as usize).min(19)];
+            near(f64::from_bits(word << 32))
+        };
+        sign * magnitude
+    }
+
+    /// `rem_pio2`'s case of `x` by the high word of `|x|`, as `libm`
+    /// tests it: 0 tiny, 1 below pi/4, 2-5 the fixed reductions by 1-4
+    /// times pi/2, 6 next to a multiple, 7 the medium case, 8 beyond.
+    fn sincos_case(x: f64) -> usize {
+        let ix = (x.abs().to_bits() >> 32) as u32;
+        match ix {
+            _ if ix < 0x3e46_a09e => 0,
+            _ if ix <= 0x3fe9_21fb => 1,
+            _ if ix <= 0x400f_6a7a && (ix & 0xfffff) == 0x921fb => 6,
+            _ if ix <= 0x4002_d97c => 2,
+            _ if ix <= 0x400f_6a7a => 3,
+            0x4012_d97c | 0x4019_21fb => 6,
+            _ if ix <= 0x4015_fdbc => 4,
+            _ if ix <= 0x401c_463b => 5,
+            _ if ix < 0x4139_21fb => 7,
+            _ => 8,
+        }
+    }
+
+    #[test]
+    fn sincos_lanes_are_libm() {
+        let mut rng = Rng::new(23);
+        let specials = [0.0, -0.0, f64::NAN, f64::INFINITY, -f64::INFINITY, 5e-324, 1e300];
+        let mut cases = [0usize; 9];
+        for round in 0..100_000 {
+            let mut x: [f64; 4] = core::array::from_fn(|_| sincos_argument(&mut rng));
+            if round % 2 == 0 {
+                x[(round / 2) % 4] = specials[(round / 8) % specials.len()];
+            }
+            let (sin, cos) = sincos_f64x4(wide::f64x4::new(x));
+            let slow = sincos_short_path(wide::f64x4::new(x)).2.to_array();
+            for (lane, x) in x.into_iter().enumerate() {
+                let (want_sin, want_cos) = libm::sincos(x);
+                let same = |got: f64, want: f64| {
+                    got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan())
+                };
+                let (got_sin, got_cos) = (sin.to_array()[lane], cos.to_array()[lane]);
+                assert!(same(got_sin, want_sin), "sin {x:e}: {got_sin:e}, libm {want_sin:e}");
+                assert!(same(got_cos, want_cos), "cos {x:e}: {got_cos:e}, libm {want_cos:e}");
+                let (one_sin, one_cos, one_slow) = sincos_short_path(x);
+                let case = if x.is_finite() { sincos_case(x) } else { 8 };
+                assert_eq!(one_slow, case == 8, "slow path of {x:e}");
+                assert_eq!(one_slow, slow[lane].to_bits() != 0, "mask of {x:e}");
+                cases[case] += 1;
+                if !one_slow {
+                    assert!(same(one_sin, want_sin) && same(one_cos, want_cos), "one f64 {x:e}");
+                }
+            }
+        }
+        assert!(cases.iter().all(|n| *n > 1_000), "lanes per case {cases:?}");
     }
 }

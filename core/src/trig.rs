@@ -35,18 +35,18 @@ const INLINE_BOUND: f64 = 524_288.0 * core::f64::consts::FRAC_PI_2;
 
 /// `1.5 * 2^52`: adding it rounds a `|v| < 2^51` to an integer, kept in the
 /// low bits of the sum.
-const ROUND: f64 = 6_755_399_441_055_744.0;
+pub(crate) const ROUND: f64 = 6_755_399_441_055_744.0;
 
 const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
 
 // fdlibm's constants, by their bits (the decimal values in the comments).
 // pi/2 = PIO2_1 + PIO2_2 + PIO2_3 + PIO2_3T, the first three with 33
 // significant bits each; PIO2_1T = pi/2 - PIO2_1, rounded.
-const PIO2_1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000); // 1.57079632673412561417e+00
-const PIO2_1T: f64 = f64::from_bits(0x3DD0_B461_1A62_6331); // 6.07710050650619224932e-11
-const PIO2_2: f64 = f64::from_bits(0x3DD0_B461_1A60_0000); // 6.07710050630396597660e-11
-const PIO2_3: f64 = f64::from_bits(0x3BA3_198A_2E00_0000); // 2.02226624871116645580e-21
-const PIO2_3T: f64 = f64::from_bits(0x397B_839A_2520_49C1); // 8.47842766036889956997e-32
+pub(crate) const PIO2_1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000); // 1.57079632673412561417e+00
+pub(crate) const PIO2_1T: f64 = f64::from_bits(0x3DD0_B461_1A62_6331); // 6.07710050650619224932e-11
+pub(crate) const PIO2_2: f64 = f64::from_bits(0x3DD0_B461_1A60_0000); // 6.07710050630396597660e-11
+pub(crate) const PIO2_3: f64 = f64::from_bits(0x3BA3_198A_2E00_0000); // 2.02226624871116645580e-21
+pub(crate) const PIO2_3T: f64 = f64::from_bits(0x397B_839A_2520_49C1); // 8.47842766036889956997e-32
 
 // __kernel_sin: sin(x) ~ x + S1 x^3 + ... + S6 x^13 on [-pi/4, pi/4].
 const S1: f64 = f64::from_bits(0xBFC5_5555_5555_5549); // -1.66666666666666324348e-01
@@ -89,7 +89,7 @@ const CANCELLATION: f64 = 1.0 / 4096.0;
 
 /// `k = round(x 2/pi)` as a float, and its low bits.
 #[inline(always)]
-fn nearest_quadrant<T: TrigOps<Scalar = f64>>(x: T) -> (T, T::Bits) {
+pub(crate) fn nearest_quadrant<T: TrigOps<Scalar = f64>>(x: T) -> (T, T::Bits) {
     let shifted = x * T::splat(FRAC_2_PI) + T::splat(ROUND);
     (shifted - T::splat(ROUND), shifted.to_bits())
 }
@@ -216,8 +216,13 @@ fn sin_cos_slow(x: f64) -> (f64, f64) {
 /// the low bits.
 #[inline(always)]
 fn finish<T: TrigOps<Scalar = f64>>(hi: T, lo: T, quadrant: T::Bits) -> (T, T) {
-    let s = kernel_sin(hi, lo);
-    let c = kernel_cos(hi, lo);
+    in_quadrant(kernel_sin(hi, lo), kernel_cos(hi, lo), quadrant)
+}
+
+/// `(sin x, cos x)` from `s = sin r`, `c = cos r`, `x = k pi/2 + r`, `k mod
+/// 4` in the low bits of `quadrant`.
+#[inline(always)]
+pub(crate) fn in_quadrant<T: TrigOps<Scalar = f64>>(s: T, c: T, quadrant: T::Bits) -> (T, T) {
     // Quadrant k mod 4: (s, c), (c, -s), (-s, -c), (-c, s).
     let (one, two) = (T::splat_bits(1), T::splat_bits(2));
     let swap = T::wrapping_sub(T::splat_bits(0), quadrant & one);
@@ -231,18 +236,35 @@ fn finish<T: TrigOps<Scalar = f64>>(hi: T, lo: T, quadrant: T::Bits) -> (T, T) {
 
 /// `sin(x + y)` for `|x| <= pi/4`, `|y|` below half an ulp of `x`.
 #[inline(always)]
-fn kernel_sin<T: TrigOps<Scalar = f64>>(x: T, y: T) -> T {
+pub(crate) fn kernel_sin<T: TrigOps<Scalar = f64>>(x: T, y: T) -> T {
+    let (z, v, r) = sin_polynomial(x);
+    x - ((z * (T::splat(0.5) * y - v * r) - y) - v * T::splat(S1))
+}
+
+/// `sin(x)` for `|x| <= pi/4` that was not reduced: fdlibm's `__kernel_sin`
+/// with `iy = 0`, the tail known to be zero (`libm::sincos` takes it below
+/// pi/4; [`sin_cos`] takes [`kernel_sin`] there with `y = 0`, which rounds
+/// differently now and then).
+#[inline(always)]
+pub(crate) fn kernel_sin_unreduced<T: TrigOps<Scalar = f64>>(x: T) -> T {
+    let (z, v, r) = sin_polynomial(x);
+    x + v * (T::splat(S1) + z * r)
+}
+
+/// What both forms of fdlibm's `__kernel_sin` start with: `z = x^2`, `v =
+/// x^3` and the polynomial in `z` past its first coefficient.
+#[inline(always)]
+fn sin_polynomial<T: TrigOps<Scalar = f64>>(x: T) -> (T, T, T) {
     let c = T::splat;
     let z = x * x;
     let w = z * z;
     let r = c(S2) + z * (c(S3) + z * c(S4)) + z * w * (c(S5) + z * c(S6));
-    let v = z * x;
-    x - ((z * (c(0.5) * y - v * r) - y) - v * c(S1))
+    (z, z * x, r)
 }
 
 /// `cos(x + y)` for `|x| <= pi/4`, `|y|` below half an ulp of `x`.
 #[inline(always)]
-fn kernel_cos<T: TrigOps<Scalar = f64>>(x: T, y: T) -> T {
+pub(crate) fn kernel_cos<T: TrigOps<Scalar = f64>>(x: T, y: T) -> T {
     let c = T::splat;
     let z = x * x;
     let w = z * z;

@@ -27,7 +27,10 @@ pub trait TrigOps:
         + BitXor<Output = Self::Bits>
         + Not<Output = Self::Bits>;
     /// A comparison's outcome per lane.
-    type Mask: Copy + BitOr<Output = Self::Mask>;
+    type Mask: Copy
+        + BitAnd<Output = Self::Mask>
+        + BitOr<Output = Self::Mask>
+        + Not<Output = Self::Mask>;
 
     /// `value` in every lane.
     fn splat(value: Self::Scalar) -> Self;
@@ -57,6 +60,8 @@ pub trait TrigOps:
     fn select(mask: Self::Mask, if_true: Self, if_false: Self) -> Self;
     /// `sqrt(x)`, correctly rounded (IEEE), as `libm::sqrt`.
     fn sqrt(self) -> Self;
+    /// The nearest integer, halves away from zero, as `libm::round`.
+    fn round(self) -> Self;
 }
 
 /// The methods both kinds of [`TrigOps`] take from the type's own of the
@@ -83,7 +88,7 @@ macro_rules! own_methods {
 }
 
 macro_rules! scalar_ops {
-    ($t:ty, $bits:ty, $sqrt:path) => {
+    ($t:ty, $bits:ty, $sqrt:path, $round:path) => {
         impl TrigOps for $t {
             type Scalar = $t;
             type Bits = $bits;
@@ -126,6 +131,10 @@ macro_rules! scalar_ops {
                 $sqrt(self)
             }
             #[inline(always)]
+            fn round(self) -> Self {
+                $round(self)
+            }
+            #[inline(always)]
             fn select(mask: bool, if_true: Self, if_false: Self) -> Self {
                 if mask {
                     if_true
@@ -137,8 +146,8 @@ macro_rules! scalar_ops {
     };
 }
 
-scalar_ops!(f64, u64, libm::sqrt);
-scalar_ops!(f32, u32, libm::sqrtf);
+scalar_ops!(f64, u64, libm::sqrt, libm::round);
+scalar_ops!(f32, u32, libm::sqrtf, libm::roundf);
 
 macro_rules! vector_ops {
     ($t:ty, $scalar:ty, $bits:ty, $bits_scalar:ty) => {
@@ -185,6 +194,12 @@ macro_rules! vector_ops {
             #[inline(always)]
             fn sqrt(self) -> Self {
                 <$t>::sqrt(self)
+            }
+            /// `wide`'s, halves away from zero too (a test below holds it
+            /// to `libm::round`).
+            #[inline(always)]
+            fn round(self) -> Self {
+                <$t>::round(self)
             }
             #[inline(always)]
             fn select(mask: Self, if_true: Self, if_false: Self) -> Self {
@@ -287,4 +302,55 @@ mod tests {
         3_000,
         150_000
     );
+
+    /// `round` on a vector against `libm::round` (`roundf`) on each lane:
+    /// halves and their neighbours (`0.5 - ulp`, where `x + 0.5` rounds up
+    /// to 1), signed zeros, values where every `f64` is an integer (`2^52`
+    /// and beyond), and random values of every size.
+    macro_rules! round_is_libm {
+        ($test:ident, $vector:ty, $scalar:ty, $lanes:literal, $libm:path, $seed:literal) => {
+            #[test]
+            fn $test() {
+                use super::TrigOps;
+                let mut rng = Rng::new($seed);
+                let mut values: alloc::vec::Vec<$scalar> = alloc::vec::Vec::new();
+                for n in -40..40 {
+                    let half = n as $scalar + 0.5;
+                    let below = <$scalar>::from_bits(half.abs().to_bits() - 1).copysign(half);
+                    let above = <$scalar>::from_bits(half.abs().to_bits() + 1).copysign(half);
+                    values.extend([half, below, above, n as $scalar]);
+                }
+                let exact = (<$scalar>::MANTISSA_DIGITS - 1) as i32;
+                let huge = <$scalar>::powi(2.0, exact);
+                values.extend([0.0, -0.0, huge, -huge, huge - 0.5, 1.5 * huge, <$scalar>::MAX]);
+                values.extend([<$scalar>::NAN, <$scalar>::INFINITY, <$scalar>::MIN_POSITIVE]);
+                for _ in 0..20_000 {
+                    let size = rng.uniform(-30.0, f64::from(exact) + 8.0);
+                    let sign = if rng.uniform(0.0, 1.0) < 0.5 { -1.0 } else { 1.0 };
+                    values.push((sign * libm::exp2(size)) as $scalar);
+                }
+                let (mut integral, mut fractional) = (0, 0);
+                for chunk in values.chunks($lanes) {
+                    let lanes: [$scalar; $lanes] =
+                        core::array::from_fn(|l| chunk.get(l).copied().unwrap_or(0.25));
+                    let got = TrigOps::round(<$vector>::new(lanes)).to_array();
+                    for (x, got) in lanes.iter().zip(got) {
+                        let want = $libm(*x);
+                        let same =
+                            got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan());
+                        assert!(same, "round({x:e}) = {got:e}, libm {want:e}");
+                        if *x == want {
+                            integral += 1;
+                        } else {
+                            fractional += 1;
+                        }
+                    }
+                }
+                assert!(integral > 1_000 && fractional > 10_000, "{integral}, {fractional}");
+            }
+        };
+    }
+
+    round_is_libm!(f64x4_round_is_libm, wide::f64x4, f64, 4, libm::round, 13);
+    round_is_libm!(f32x8_round_is_libm, wide::f32x8, f32, 8, libm::roundf, 14);
 }
