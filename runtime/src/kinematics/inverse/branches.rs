@@ -2,6 +2,7 @@
 //! joints 4-6 (wrist branches), the forward-kinematics check of each
 //! solution, and the pruned search of [`SphericalWristIk::solve_near`].
 
+use super::number::IkNumber;
 use super::{square, unwrap_to, verified, wrap, NearSolution, SphericalWristIk};
 use super::{REACH_TOL, WRIST_SINGULAR};
 use crate::kinematics::error::IkError;
@@ -34,32 +35,32 @@ pub(super) struct ArmPose {
 }
 
 /// What the two wrist branches of an arm solution share.
-pub(super) struct WristShared {
+pub(super) struct WristShared<T: IkNumber> {
     /// axes 4 and 6 aligned: `q4` is kept
-    singular: bool,
+    pub(super) singular: T::Mask,
     /// `|theta5|` (`theta5` at the singularity, on both branches)
-    theta5_abs: f64,
-    /// `theta4` of the two branches
-    theta4: [f64; 2],
+    theta5_abs: T,
+    /// `theta4` of the two branches (0 at the singularity)
+    theta4: [T; 2],
 }
 
 /// Joints 4-5 of one wrist branch.
 #[derive(Clone, Copy)]
-pub(super) struct WristStart {
-    theta4: f64,
-    theta5: f64,
+pub(super) struct WristStart<T> {
+    theta4: T,
+    theta5: T,
     /// `q4`, `q5`
-    q: [f64; 2],
+    pub(super) q: [T; 2],
 }
 
 /// Joints 4-6 of one wrist branch, with the trigonometry of `theta4`, `theta5`.
 #[derive(Clone, Copy)]
-pub(super) struct Wrist {
+pub(super) struct Wrist<T> {
     /// `q4`, `q5`, `q6`
-    pub(super) q: [f64; 3],
+    pub(super) q: [T; 3],
     /// `(cos, sin)` of `theta4`, `theta5`
-    trig: [(f64, f64); 2],
-    theta6: f64,
+    pub(super) trig: [(T, T); 2],
+    pub(super) theta6: T,
 }
 
 impl SphericalWristIk {
@@ -108,7 +109,8 @@ impl SphericalWristIk {
                 }
                 let arm = self.arm_pose(arm, r06);
                 let shared = self.wrist_shared(&arm.m);
-                let starts = both([false, true], |w| self.wrist_start(&shared, w, hint));
+                let kept_q4 = previous[3];
+                let starts = both([false, true], |w| self.wrist_start(&shared, w, kept_q4));
                 let d5 = both(starts, |w| d3 + term(3, w.q[0]) + term(4, w.q[1]));
                 for (w, d5, start) in nearest_first(d5, starts) {
                     let index = 2 * arm_index + w;
@@ -277,71 +279,77 @@ impl SphericalWristIk {
     }
 
     /// What the wrist branches of `M` share: `M = Rz(t4) Rx(a5) Rz(t5) Rx(a6) Rz(t6)`.
-    pub(super) fn wrist_shared(&self, m: &Matrix3<f64>) -> WristShared {
+    pub(super) fn wrist_shared<T: IkNumber>(&self, m: &Matrix3<T>) -> WristShared<T> {
         let [.., dh5, dh6] = &self.geometry.table;
         let (c5, s5) = (dh5.cos_alpha, dh5.sin_alpha);
         let (c6, s6) = (dh6.cos_alpha, dh6.sin_alpha);
+        let k = T::constant;
         let (mx, my, mz) = (m[(0, 2)], m[(1, 2)], m[(2, 2)]);
-        let m_xy = libm::hypot(mx, my);
-        let cos5 = ((c5 * c6 - mz) / (s5 * s6)).clamp(-1.0, 1.0);
-        if m_xy < WRIST_SINGULAR {
-            return WristShared {
-                singular: true,
-                theta5_abs: libm::atan2(0.0, cos5),
-                theta4: [0.0; 2],
-            };
-        }
-        let sin5_abs = m_xy / libm::fabs(s6);
+        let m_xy = mx.hypot(my);
+        let cos5 = ((k(c5 * c6) - mz) / k(s5 * s6)).clamp_to(-1.0, 1.0);
+        let singular = m_xy.lt(k(WRIST_SINGULAR));
+        let sin5_abs = m_xy / k(libm::fabs(s6));
         // `Rx(a5) Rz(t5) Rx(a6) z = (ux, uy, .)`; the flipped wrist has `-sin5`,
-        // so `-theta5` and `-ux`.
-        let (ux, uy) = (s6 * sin5_abs, -c5 * s6 * cos5 - s5 * c6);
-        let azimuth = libm::atan2(my, mx);
-        let lean = libm::atan2(uy, ux);
+        // so `-theta5` and `-ux`. (At the singularity `theta4` is not used.)
+        let (ux, uy) = (k(s6) * sin5_abs, k(-c5 * s6) * cos5 - k(s5 * c6));
+        let azimuth = my.atan2(mx);
+        let lean = uy.atan2(ux);
+        let regular = |theta4: T| T::choose(singular, T::zero, || theta4);
         WristShared {
-            singular: false,
-            theta5_abs: libm::atan2(sin5_abs, cos5),
-            theta4: [azimuth - lean, azimuth - reflected(lean, uy)],
+            singular,
+            theta5_abs: T::choose(singular, T::zero, || sin5_abs).atan2(cos5),
+            theta4: [regular(azimuth - lean), regular(azimuth - reflected(lean, uy))],
         }
     }
 
-    /// Joints 4 and 5 of one wrist branch. At the singularity `q4` is kept
-    /// (the hint's, or 0).
-    pub(super) fn wrist_start(
+    /// Joints 4 and 5 of one wrist branch. At the singularity `q4` is
+    /// `kept_q4` (the hint's, or 0).
+    pub(super) fn wrist_start<T: IkNumber>(
         &self,
-        w: &WristShared,
+        w: &WristShared<T>,
         flipped: bool,
-        hint: Option<&SVector<f64, 6>>,
-    ) -> WristStart {
-        let g = &self.geometry;
-        let (theta4, theta5, q4) = if w.singular {
-            let q4 = hint.map_or(0.0, |h| h[3]);
-            (q4 + g.offsets[3], w.theta5_abs, q4)
+        kept_q4: T,
+    ) -> WristStart<T> {
+        let [.., offset4, offset5, _] = self.geometry.offsets;
+        let (offset4, offset5) = (T::constant(offset4), T::constant(offset5));
+        let [theta4, theta4_flipped] = w.theta4;
+        let theta4 = T::choose(
+            w.singular,
+            || kept_q4 + offset4,
+            || if flipped { theta4_flipped } else { theta4 },
+        );
+        let theta5 = if flipped {
+            T::choose(w.singular, || w.theta5_abs, || -w.theta5_abs)
         } else {
-            let theta5 = if flipped { -w.theta5_abs } else { w.theta5_abs };
-            let [theta4, theta4_flipped] = w.theta4;
-            let theta4 = if flipped { theta4_flipped } else { theta4 };
-            (theta4, theta5, wrap(theta4 - g.offsets[3]))
+            w.theta5_abs
         };
-        WristStart { theta4, theta5, q: [q4, wrap(theta5 - g.offsets[4])] }
+        let q4 = T::choose(w.singular, || kept_q4, || wrap(theta4 - offset4));
+        WristStart { theta4, theta5, q: [q4, wrap(theta5 - offset5)] }
     }
 
     /// Joint 6 of a wrist branch: what `Rz(t4) Rx(a5) Rz(t5) Rx(a6)` leaves
     /// of `M` (so `theta6` takes up the rounding of `theta4` near the
     /// singularity).
-    pub(super) fn wrist_finish(&self, m: &Matrix3<f64>, start: &WristStart) -> Wrist {
-        let (s4, c4) = libm::sincos(start.theta4);
-        let (st5, ct5) = libm::sincos(start.theta5);
+    pub(super) fn wrist_finish<T: IkNumber>(
+        &self,
+        m: &Matrix3<T>,
+        start: &WristStart<T>,
+    ) -> Wrist<T> {
+        let (s4, c4) = start.theta4.sincos();
+        let (st5, ct5) = start.theta5.sincos();
         let [.., dh5, dh6] = &self.geometry.table;
-        let (c5, s5) = (dh5.cos_alpha, dh5.sin_alpha);
-        let (c6, s6) = (dh6.cos_alpha, dh6.sin_alpha);
-        let partial = rx_rz(1.0, 0.0, c4, s4) * rx_rz(c5, s5, ct5, st5) * rx_rz(c6, s6, 1.0, 0.0);
+        let k = T::constant;
+        let (c5, s5) = (k(dh5.cos_alpha), k(dh5.sin_alpha));
+        let (c6, s6) = (k(dh6.cos_alpha), k(dh6.sin_alpha));
+        let (one, zero) = (T::one(), T::zero());
+        let partial = rx_rz(one, zero, c4, s4) * rx_rz(c5, s5, ct5, st5) * rx_rz(c6, s6, one, zero);
         // Rz(t6): the first column of `partial^T M`.
         let first = m.column(0);
         let cos6 = partial.column(0).dot(&first);
         let sin6 = partial.column(1).dot(&first);
-        let theta6 = libm::atan2(sin6, cos6);
+        let theta6 = sin6.atan2(cos6);
         Wrist {
-            q: [start.q[0], start.q[1], wrap(theta6 - self.geometry.offsets[5])],
+            q: [start.q[0], start.q[1], wrap(theta6 - k(self.geometry.offsets[5]))],
             trig: [(c4, s4), (ct5, st5)],
             theta6,
         }
@@ -355,7 +363,7 @@ impl SphericalWristIk {
     pub(super) fn check(
         &self,
         arm: &ArmPose,
-        wrist: &Wrist,
+        wrist: &Wrist<f64>,
         target: &Transform<f64>,
         frames: &mut WorldFrames<6>,
     ) -> (f64, f64) {
@@ -408,6 +416,6 @@ fn nearest_first<T>(distances: [f64; 2], branches: [T; 2]) -> [(usize, f64, T); 
 
 /// `atan2(y, -x)` from `a = atan2(y, x)`: `±pi - a` with the sign of `y`
 /// (signed zeros included; for `x < 0`, `y = ±0` it gives `+0` for `±0`).
-fn reflected(a: f64, y: f64) -> f64 {
-    libm::copysign(PI, y) - a
+fn reflected<T: IkNumber>(a: T, y: T) -> T {
+    T::constant(PI).copysign(y) - a
 }

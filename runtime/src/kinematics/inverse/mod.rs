@@ -36,6 +36,7 @@
 //! singularity instead of returning unbounded rates.
 
 mod branches;
+mod number;
 mod singular;
 mod structure;
 
@@ -44,6 +45,7 @@ use super::forward::{Kinematics, WorldFrames};
 use crate::all_finite;
 use core::f64::consts::PI;
 use nalgebra::{Isometry3, SVector, Vector3};
+use number::IkNumber;
 use robodyn_core::Transform;
 use structure::Geometry;
 
@@ -306,13 +308,14 @@ impl SphericalWristIk {
         let mut out = IkSolutions { branches: [None; 8] };
         let mut frames = WorldFrames::IDENTITY;
         let mut best_error = (f64::INFINITY, f64::INFINITY);
+        let kept_q4 = hint.map_or(0.0, |h| h[3]);
         // Branch `2 arm + wrist`: the two wrist branches of each arm in turn.
         for (arm, branches) in arms.iter().zip(out.branches.chunks_exact_mut(2)) {
             let Some(arm) = arm else { continue };
             let arm = self.arm_pose(*arm, &t06.rotation);
             let shared = self.wrist_shared(&arm.m);
             for (wrist_flipped, branch) in [false, true].into_iter().zip(branches) {
-                let start = self.wrist_start(&shared, wrist_flipped, hint);
+                let start = self.wrist_start(&shared, wrist_flipped, kept_q4);
                 let wrist = self.wrist_finish(&arm.m, &start);
                 let error = self.check(&arm, &wrist, target, &mut frames);
                 if verified(error) {
@@ -350,13 +353,11 @@ fn square(x: f64) -> f64 {
 }
 
 /// To `[-pi, pi]`.
-pub(crate) fn wrap(x: f64) -> f64 {
-    // Below pi `round` gives 0 (`x / 2 pi < 0.5`): no call, the same result.
-    if libm::fabs(x) < PI {
-        x
-    } else {
-        x - 2.0 * PI * libm::round(x / (2.0 * PI))
-    }
+pub(crate) fn wrap<T: IkNumber>(x: T) -> T {
+    // Below pi `round` gives 0 (`x / 2 pi < 0.5`): not computed, the same
+    // result (but for the sign of a zero).
+    let turn = T::constant(2.0 * PI);
+    T::choose(x.abs().lt(T::constant(PI)), || x, || x - turn * (x / turn).round())
 }
 
 /// `x + 2 pi k` nearest to `reference`.
@@ -441,5 +442,63 @@ mod tests {
             assert!((centre - out.wrist_centre).amax() < 1e-9, "case {case}: wrist centre");
         }
         assert!(solved > 1900, "{solved} of 2000 poses solved");
+    }
+
+    #[test]
+    fn the_wrist_on_lanes_is_the_wrist_of_each_lane() {
+        // The wrist solve on `F64x4` lanes against the same solve of each
+        // lane's `f64`, bit for bit: wrist rotations of every kind, a lane
+        // at or next to the singularity (`theta5` 0 or pi, or within
+        // 1e-10 of it, both sides of the threshold) in one vector out of
+        // two, angles beyond pi for `wrap`.
+        use nalgebra::Matrix3;
+        use robodyn_core::frames::rx_rz;
+        use robodyn_core::lanes::F64x4;
+        let ik = SphericalWristIk::new(&puma()).unwrap();
+        let [.., dh5, dh6] = &ik.geometry.table;
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut uniform = move |scale: f64| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            scale * (2.0 * (state >> 11) as f64 / (1u64 << 53) as f64 - 1.0)
+        };
+        let bits = |x: f64| x.to_bits();
+        let mut singular_lanes = 0;
+        for round in 0..20_000 {
+            let m: [Matrix3<f64>; 4] = core::array::from_fn(|lane| {
+                let mut t5 = uniform(PI);
+                if round % 2 == 0 && lane == round / 2 % 4 {
+                    let near = [0.0, PI, -PI, 1e-11, 3e-10, PI - 5e-11][round / 8 % 6];
+                    t5 = near;
+                }
+                let rz = |t: f64| rx_rz(1.0, 0.0, libm::cos(t), libm::sin(t));
+                let rx =
+                    |dh: &robodyn_core::body::DhStep| rx_rz(dh.cos_alpha, dh.sin_alpha, 1.0, 0.0);
+                rz(uniform(4.0)) * rx(dh5) * rz(t5) * rx(dh6) * rz(uniform(4.0))
+            });
+            let kept: [f64; 4] = core::array::from_fn(|_| uniform(7.0));
+            let lanes = Matrix3::from_fn(|r, c| F64x4::from_array(m.map(|m| m[(r, c)])));
+            let shared = ik.wrist_shared(&lanes);
+            for flipped in [false, true] {
+                let start = ik.wrist_start(&shared, flipped, F64x4::from_array(kept));
+                let wrist = ik.wrist_finish(&lanes, &start);
+                for lane in 0..4 {
+                    let one = ik.wrist_shared(&m[lane]);
+                    singular_lanes += usize::from(one.singular && !flipped);
+                    let one_start = ik.wrist_start(&one, flipped, kept[lane]);
+                    let one_wrist = ik.wrist_finish(&m[lane], &one_start);
+                    let got = wrist.q.map(|q| bits(q.to_array()[lane]));
+                    assert_eq!(got, one_wrist.q.map(bits), "round {round}, lane {lane}");
+                    let trig = |t: [(F64x4, F64x4); 2]| {
+                        t.map(|(c, s)| (bits(c.to_array()[lane]), bits(s.to_array()[lane])))
+                    };
+                    let one_trig = one_wrist.trig.map(|(c, s)| (bits(c), bits(s)));
+                    assert_eq!(trig(wrist.trig), one_trig, "round {round}, lane {lane}");
+                    assert_eq!(bits(wrist.theta6.to_array()[lane]), bits(one_wrist.theta6));
+                }
+            }
+        }
+        assert!(singular_lanes > 4_000, "{singular_lanes} singular lanes");
     }
 }
