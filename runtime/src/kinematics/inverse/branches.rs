@@ -13,25 +13,45 @@ use robodyn_core::frames::{rx_rz, Step};
 use robodyn_core::Transform;
 
 /// What the four arm branches of one wrist centre share (the `inverse` module docs).
-struct ArmSetup {
+pub(super) struct ArmSetup<T: IkNumber> {
     /// `atan2(py, px)` of the wrist centre in the frame of axis 1
-    azimuth: f64,
+    azimuth: T,
     /// `|X|`
-    x_abs: f64,
+    x_abs: T,
     /// `Y`
-    y: f64,
+    y: T,
     /// the wrist centre's height above the shoulder, in the arm's plane
-    z: f64,
+    z: T,
+    /// `px² + py²`
+    rho2: T,
     /// the wrist centre is on axis 1: joint 1 is free
-    on_axis_1: bool,
+    pub(super) on_axis_1: T::Mask,
+    /// `X² < 0`: the wrist centre is inside the shoulder offset (`X` is
+    /// taken as 0; by more than rounding it is an error)
+    pub(super) inside_offset: T::Mask,
+}
+
+/// The two elbow branches of a shoulder branch, and how far it reaches.
+pub(super) struct Elbows<T: IkNumber> {
+    /// joints 1-3 of the two elbow branches
+    pub(super) arms: [[T; 3]; 2],
+    /// the shoulder (axis 2) to the wrist centre, m
+    distance: T,
+    /// beyond the reach, by more than rounding
+    pub(super) out_of_reach: T::Mask,
+    /// within the inner reach, by more than rounding
+    pub(super) too_close: T::Mask,
+    /// the wrist centre on axis 2, or on axis 3's circle about it: joint 2
+    /// is free (kept)
+    pub(super) degenerate: T::Mask,
 }
 
 /// An arm solution, its body steps 1-3 and the wrist rotation it leaves.
-pub(super) struct ArmPose {
-    pub(super) q: [f64; 3],
-    steps: [Step<f64>; 3],
+pub(super) struct ArmPose<T: IkNumber> {
+    pub(super) q: [T; 3],
+    steps: [Step<T>; 3],
     /// `M = Rz(t4) Rx(a5) Rz(t5) Rx(a6) Rz(t6)`
-    pub(super) m: Matrix3<f64>,
+    pub(super) m: Matrix3<T>,
 }
 
 /// What the two wrist branches of an arm solution share.
@@ -94,7 +114,7 @@ impl SphericalWristIk {
             Some((bd, bi)) => d < *bd || (d == *bd && index < *bi),
         };
 
-        let theta1 = self.theta1(&setup, hint);
+        let theta1 = self.theta1(&setup, previous[0]);
         let d1 = both(theta1, |t| term(0, wrap(t - g.offsets[0])));
         for (s, d1, theta1) in nearest_first(d1, theta1) {
             if !better(d1, 4 * s, &best) {
@@ -151,86 +171,118 @@ impl SphericalWristIk {
 
     /// What the arm branches share for a wrist centre `p` in the frame of
     /// axis 1; an error when it is inside the shoulder offset.
-    fn arm_setup(&self, p: &Vector3<f64>) -> Result<ArmSetup, IkError> {
+    fn arm_setup(&self, p: &Vector3<f64>) -> Result<ArmSetup<f64>, IkError> {
         let g = &self.geometry;
-        let y = -g.s2 * g.height;
-        let rho2 = p.x * p.x + p.y * p.y;
-        let mut x2 = rho2 - y * y;
-        if x2 < 0.0 {
-            let rho = libm::sqrt(rho2);
+        let setup = self.arm_setup_of(p);
+        if setup.inside_offset {
+            let rho = libm::sqrt(setup.rho2);
             let offset = libm::fabs(g.height);
             if offset - rho > REACH_TOL * g.scale {
                 return Err(IkError::InsideShoulderOffset { distance: rho, offset });
             }
-            x2 = 0.0;
         }
-        let on_axis_1 = rho2 <= square(REACH_TOL * g.scale);
-        Ok(ArmSetup {
-            azimuth: if on_axis_1 { 0.0 } else { libm::atan2(p.y, p.x) },
-            x_abs: libm::sqrt(x2),
-            y,
-            z: g.s2 * (p.z - g.d1),
-            on_axis_1,
-        })
+        Ok(setup)
     }
 
-    /// `theta1` (joint 1 plus its offset) of the two shoulder branches.
-    fn theta1(&self, s: &ArmSetup, hint: Option<&SVector<f64, 6>>) -> [f64; 2] {
-        if s.on_axis_1 {
-            [hint.map_or(0.0, |h| h[0]) + self.geometry.offsets[0]; 2]
-        } else {
-            // X = -|X| on the flipped branch: one `atan2` for both.
-            let a = libm::atan2(s.y, s.x_abs);
-            [s.azimuth - a, s.azimuth - reflected(a, s.y)]
+    /// [`Self::arm_setup`] on any number, what is wrong as masks.
+    pub(super) fn arm_setup_of<T: IkNumber>(&self, p: &Vector3<T>) -> ArmSetup<T> {
+        let g = &self.geometry;
+        let k = T::constant;
+        let y = -g.s2 * g.height;
+        let rho2 = p.x * p.x + p.y * p.y;
+        let x2 = rho2 - k(y * y);
+        let inside_offset = x2.lt(T::zero());
+        let on_axis_1 = rho2.le(k(square(REACH_TOL * g.scale)));
+        ArmSetup {
+            azimuth: T::choose(on_axis_1, T::zero, || p.y.atan2(p.x)),
+            x_abs: T::choose(inside_offset, T::zero, || x2).sqrt(),
+            y: k(y),
+            z: k(g.s2) * (p.z - k(g.d1)),
+            rho2,
+            on_axis_1,
+            inside_offset,
         }
+    }
+
+    /// `theta1` (joint 1 plus its offset) of the two shoulder branches;
+    /// `kept_q1` (the hint's, or 0) where joint 1 is free.
+    pub(super) fn theta1<T: IkNumber>(&self, s: &ArmSetup<T>, kept_q1: T) -> [T; 2] {
+        let kept = || kept_q1 + T::constant(self.geometry.offsets[0]);
+        // X = -|X| on the flipped branch: one `atan2` for both.
+        let a = s.y.atan2(s.x_abs);
+        [
+            T::choose(s.on_axis_1, kept, || s.azimuth - a),
+            T::choose(s.on_axis_1, kept, || s.azimuth - reflected(a, s.y)),
+        ]
     }
 
     /// Joints 1-3 of the two elbow branches of a shoulder branch (`theta1`
     /// from [`Self::theta1`]), or why it does not reach.
     fn elbows(
         &self,
-        s: &ArmSetup,
+        s: &ArmSetup<f64>,
         flipped: bool,
         theta1: f64,
         hint: Option<&SVector<f64, 6>>,
     ) -> Result<[[f64; 3]; 2], IkError> {
         let g = &self.geometry;
-        let x = if flipped { -s.x_abs } else { s.x_abs };
-        let px = x - g.a2;
-        let distance = libm::hypot(px, s.z);
-        let reach = libm::fabs(g.a3) + g.forearm;
-        let inner = libm::fabs(libm::fabs(g.a3) - g.forearm);
-        if distance - reach > REACH_TOL * g.scale {
+        let elbows = self.elbows_of(s, flipped, theta1, hint.map_or(0.0, |h| h[1]));
+        let (distance, reach) = (elbows.distance, self.reach());
+        if elbows.out_of_reach {
             return Err(IkError::OutOfReach { distance, reach });
         }
-        if inner - distance > REACH_TOL * g.scale {
-            return Err(IkError::TooClose { distance, inner_reach: inner });
+        if elbows.too_close {
+            let inner_reach = libm::fabs(libm::fabs(g.a3) - g.forearm);
+            return Err(IkError::TooClose { distance, inner_reach });
         }
-        let cos_beta = ((distance * distance - g.a3 * g.a3 - g.forearm * g.forearm)
-            / (2.0 * g.a3 * g.forearm))
-            .clamp(-1.0, 1.0);
-        let sin_beta = libm::sqrt((1.0 - cos_beta * cos_beta).max(0.0));
+        Ok(elbows.arms)
+    }
+
+    /// [`Self::elbows`] on any number, what is wrong as masks; `kept_q2`
+    /// (the hint's, or 0) where joint 2 is free.
+    pub(super) fn elbows_of<T: IkNumber>(
+        &self,
+        s: &ArmSetup<T>,
+        flipped: bool,
+        theta1: T,
+        kept_q2: T,
+    ) -> Elbows<T> {
+        let g = &self.geometry;
+        let k = T::constant;
+        let [offset1, offset2, offset3, ..] = g.offsets.map(k);
+        let x = if flipped { -s.x_abs } else { s.x_abs };
+        let px = x - k(g.a2);
+        let distance = px.hypot(s.z);
+        let inner = libm::fabs(libm::fabs(g.a3) - g.forearm);
+        let tol = REACH_TOL * g.scale;
+        let cos_beta = ((distance * distance - k(g.a3 * g.a3) - k(g.forearm * g.forearm))
+            / k(2.0 * g.a3 * g.forearm))
+        .clamp_to(-1.0, 1.0);
+        let sin_squared = T::one() - cos_beta * cos_beta;
+        let sin_beta = T::choose(sin_squared.lt(T::zero()), T::zero, || sin_squared).sqrt();
         // The flipped elbow has `-sin_beta`, so `-beta` and `-across`
         // (`atan2` is odd in its first argument).
-        let beta = libm::atan2(sin_beta, cos_beta);
-        let along = g.a3 + g.forearm * cos_beta;
-        let across = g.c3 * g.forearm * sin_beta;
-        let tol = REACH_TOL * g.scale;
-        let degenerate = distance <= tol || along * along + across * across <= tol * tol;
-        let (theta2, theta2_flipped) = if degenerate {
-            let t = hint.map_or(0.0, |h| h[1]) + g.offsets[1];
-            (t, t)
-        } else {
-            let elevation = libm::atan2(s.z, px);
-            let lean = libm::atan2(across, along);
-            (elevation - lean, elevation + lean)
-        };
-        let q1 = wrap(theta1 - g.offsets[0]);
-        let q3 = |beta: f64| wrap(beta - g.phi - g.offsets[2]);
-        Ok([
-            [q1, wrap(theta2 - g.offsets[1]), q3(beta)],
-            [q1, wrap(theta2_flipped - g.offsets[1]), q3(-beta)],
-        ])
+        let beta = sin_beta.atan2(cos_beta);
+        let along = k(g.a3) + k(g.forearm) * cos_beta;
+        let across = k(g.c3 * g.forearm) * sin_beta;
+        let degenerate = distance.le(k(tol)) | (along * along + across * across).le(k(tol * tol));
+        let kept = || kept_q2 + offset2;
+        let elevation = s.z.atan2(px);
+        let lean = across.atan2(along);
+        let theta2 = T::choose(degenerate, kept, || elevation - lean);
+        let theta2_flipped = T::choose(degenerate, kept, || elevation + lean);
+        let q1 = wrap(theta1 - offset1);
+        let q3 = |beta: T| wrap(beta - k(g.phi) - offset3);
+        Elbows {
+            arms: [
+                [q1, wrap(theta2 - offset2), q3(beta)],
+                [q1, wrap(theta2_flipped - offset2), q3(-beta)],
+            ],
+            distance,
+            out_of_reach: k(tol).lt(distance - k(self.reach())),
+            too_close: k(tol).lt(k(inner) - distance),
+            degenerate,
+        }
     }
 
     /// Joints 1-3 for a wrist centre `p` in the frame of axis 1, by
@@ -241,7 +293,7 @@ impl SphericalWristIk {
         hint: Option<&SVector<f64, 6>>,
     ) -> Result<[Option<[f64; 3]>; 4], IkError> {
         let setup = self.arm_setup(p)?;
-        let theta1 = self.theta1(&setup, hint);
+        let theta1 = self.theta1(&setup, hint.map_or(0.0, |h| h[0]));
         let mut out = [[None; 2]; 2];
         let mut error: Option<IkError> = None;
         for ((shoulder_flipped, theta1), out) in [false, true].into_iter().zip(theta1).zip(&mut out)
@@ -269,12 +321,12 @@ impl SphericalWristIk {
 
     /// The body steps of an arm solution and the wrist rotation `M` it
     /// leaves for the rotation `r06` of body 6 in frame 0.
-    pub(super) fn arm_pose(&self, q: [f64; 3], r06: &Matrix3<f64>) -> ArmPose {
+    pub(super) fn arm_pose<T: IkNumber>(&self, q: [T; 3], r06: &Matrix3<T>) -> ArmPose<T> {
         let [b1, b2, b3, ..] = &self.kin.bodies;
         let [q1, q2, q3] = q;
         let steps = [Step::new(b1, q1), Step::new(b2, q2), Step::new(b3, q3)];
         let r03 = steps[0].rotation() * steps[1].rotation() * steps[2].rotation();
-        let m = self.geometry.fixed4_transpose * r03.transpose() * r06;
+        let m = self.geometry.fixed4_transpose.map(T::constant) * r03.transpose() * r06;
         ArmPose { q, steps, m }
     }
 
@@ -362,15 +414,34 @@ impl SphericalWristIk {
     /// finite).
     pub(super) fn check(
         &self,
-        arm: &ArmPose,
+        arm: &ArmPose<f64>,
         wrist: &Wrist<f64>,
         target: &Transform<f64>,
         frames: &mut WorldFrames<6>,
     ) -> (f64, f64) {
+        let (position, rotation) =
+            self.check_of(arm, wrist, target, &mut frames.bodies, &mut frames.tool);
+        if position.is_finite() && rotation.is_finite() {
+            (position, rotation)
+        } else {
+            (f64::INFINITY, f64::INFINITY)
+        }
+    }
+
+    /// [`Self::check`] on any number, the frames written into `bodies` and
+    /// `tool`, the errors as they come (NaN for a NaN frame).
+    pub(super) fn check_of<T: IkNumber>(
+        &self,
+        arm: &ArmPose<T>,
+        wrist: &Wrist<T>,
+        target: &Transform<T>,
+        bodies: &mut [Transform<T>; 6],
+        tool: &mut Transform<T>,
+    ) -> (T, T) {
         let [.., b4, b5, b6] = &self.kin.bodies;
         let [step1, step2, step3] = arm.steps;
         let [(c4, s4), (c5, s5)] = wrist.trig;
-        let (s6, c6) = libm::sincos(wrist.theta6);
+        let (s6, c6) = wrist.theta6.sincos();
         let steps = [
             step1,
             step2,
@@ -379,20 +450,29 @@ impl SphericalWristIk {
             Step::revolute(b5, s5, c5),
             Step::revolute(b6, s6, c6),
         ];
-        let mut current = self.kin.base;
-        for (frame, step) in frames.bodies.iter_mut().zip(&steps) {
+        let mut current = lift(&self.kin.base);
+        for (frame, step) in bodies.iter_mut().zip(&steps) {
             current = current.then_step(step);
             *frame = current;
         }
-        let tool = current.then(&self.kin.tool);
-        frames.tool = tool;
-        let position = (tool.translation - target.translation).norm();
-        let rotation = (tool.rotation - target.rotation).amax();
-        if position.is_finite() && rotation.is_finite() {
-            (position, rotation)
-        } else {
-            (f64::INFINITY, f64::INFINITY)
-        }
+        *tool = current.then(&lift(&self.kin.tool));
+        // `norm` and `amax` as nalgebra computes them on `f64`: the sum of
+        // squares in order, the largest `|entry|` (NaN entries skipped).
+        let d = tool.translation - target.translation;
+        let position = (d.x * d.x + d.y * d.y + d.z * d.z).sqrt();
+        let rotation = (tool.rotation - target.rotation).iter().fold(T::zero(), |largest, e| {
+            let e = e.abs();
+            T::choose(largest.lt(e), || e, || largest)
+        });
+        (position, rotation)
+    }
+}
+
+/// A frame of `f64` constants on any number.
+pub(super) fn lift<T: IkNumber>(frame: &Transform<f64>) -> Transform<T> {
+    Transform {
+        rotation: frame.rotation.map(T::constant),
+        translation: frame.translation.map(T::constant),
     }
 }
 

@@ -36,6 +36,7 @@
 //! singularity instead of returning unbounded rates.
 
 mod branches;
+mod lanes;
 mod number;
 mod singular;
 mod structure;
@@ -60,6 +61,7 @@ const WRIST_SINGULAR: f64 = 1e-10;
 /// Forward-kinematics check of every solution: m and rotation-matrix entries.
 pub const VERIFY_TOLERANCE: f64 = 1e-8;
 
+pub(crate) use lanes::LaneSolutions;
 pub use singular::SingularityMeasures;
 
 /// One of the up to eight solutions of a pose.
@@ -500,5 +502,82 @@ mod tests {
             }
         }
         assert!(singular_lanes > 4_000, "{singular_lanes} singular lanes");
+    }
+
+    #[test]
+    fn four_poses_in_lanes_are_the_nearest_solutions_where_accepted() {
+        // Paths of the PUMA 560 (smooth joint paths, their tool poses), four
+        // poses a block solved in lanes on the previous sample's branch:
+        // every accepted lane must be `solve_near_frame`'s solution bit for
+        // bit (joints, frames, wrist centre), and along a smooth path
+        // nearly every lane must be accepted. Some blocks start from a far
+        // previous configuration, where another branch is nearer, and some
+        // paths pass the wrist singularity: those lanes must be refused.
+        let kin = puma();
+        let ik = SphericalWristIk::new(&kin).unwrap();
+        let bits = |x: &f64| x.to_bits();
+        let frame_bits = |f: &Transform<f64>| {
+            let mut out = [0u64; 12];
+            for (o, x) in out.iter_mut().zip(f.rotation.iter().chain(f.translation.iter())) {
+                *o = x.to_bits();
+            }
+            out
+        };
+        let (mut accepted, mut refused, mut far_accepted) = (0usize, 0usize, 0usize);
+        for path in 0..40 {
+            let start = SVector::<f64, 6>::from_fn(|i, _| 0.3 + 0.4 * (path * 7 + i) as f64 % 2.5);
+            let rate = SVector::<f64, 6>::from_fn(|i, _| 0.8 - 0.3 * i as f64 + 0.05 * path as f64);
+            let singular_wrist = path % 5 == 0;
+            let q_at = |t: f64| {
+                let mut q = start + rate * t + rate.map(|r| 0.2 * libm::sin(5.0 * r * t));
+                if singular_wrist {
+                    q[4] = 0.02 - 0.04 * t;
+                }
+                q
+            };
+            let mut previous = q_at(0.0);
+            for block in 0..50 {
+                let times: [f64; 4] = core::array::from_fn(|k| (4 * block + k + 1) as f64 * 0.005);
+                let targets = times.map(|t| kin.world_frames(&q_at(t)).tool);
+                let far = block % 10 == 9;
+                if far {
+                    previous[0] += PI;
+                }
+                let lanes = ik.solve_in_lanes(&targets, ik.branch_of(&previous));
+                for (lane, target) in targets.iter().enumerate() {
+                    let mut alone = NearSolution::UNSOLVED;
+                    ik.solve_near_frame(target, &previous, &mut alone).unwrap();
+                    let mut from_lanes = NearSolution::UNSOLVED;
+                    if lanes.accept(&ik, lane, &previous, &mut from_lanes) {
+                        accepted += 1;
+                        far_accepted += usize::from(far && lane == 0);
+                        let case = (path, block, lane);
+                        assert_eq!(
+                            from_lanes.q.map(|x| bits(&x)),
+                            alone.q.map(|x| bits(&x)),
+                            "{case:?}"
+                        );
+                        let written =
+                            from_lanes.frames.bodies.iter().chain([&from_lanes.frames.tool]);
+                        let want = alone.frames.bodies.iter().chain([&alone.frames.tool]);
+                        for (w, a) in written.zip(want) {
+                            assert_eq!(frame_bits(w), frame_bits(a), "{case:?}");
+                        }
+                        assert_eq!(
+                            from_lanes.wrist_centre.map(|x| bits(&x)),
+                            alone.wrist_centre.map(|x| bits(&x))
+                        );
+                    } else {
+                        refused += 1;
+                    }
+                    previous = alone.q;
+                }
+            }
+        }
+        assert!(accepted > 6_800, "{accepted} accepted, {refused} refused");
+        assert!(refused > 100, "{refused} refused: the far and singular lanes must be");
+        // (A joint 1 turned by pi puts the previous configuration on the
+        // other shoulder branch, nearly always nearer another solution.)
+        assert!(far_accepted < 20, "{far_accepted} of 200 far blocks accepted");
     }
 }

@@ -25,6 +25,8 @@ pub(crate) trait IkNumber: Scalar {
 
     /// `self < other` (false for NaN).
     fn lt(self, other: Self) -> Self::Mask;
+    /// `self <= other` (false for NaN).
+    fn le(self, other: Self) -> Self::Mask;
     /// `if_true()` where `mask` is set, `if_false()` elsewhere; each
     /// closure is called only if some lane takes it.
     fn choose(
@@ -34,6 +36,8 @@ pub(crate) trait IkNumber: Scalar {
     ) -> Self;
     /// `|x|`.
     fn abs(self) -> Self;
+    /// `sqrt(x)`, correctly rounded (IEEE), as `libm::sqrt`.
+    fn sqrt(self) -> Self;
     /// `libm::atan2(self, x)`.
     fn atan2(self, x: Self) -> Self;
     /// `libm::hypot(self, y)`.
@@ -61,6 +65,10 @@ impl IkNumber for f64 {
         self < other
     }
     #[inline(always)]
+    fn le(self, other: Self) -> bool {
+        self <= other
+    }
+    #[inline(always)]
     fn choose(mask: bool, if_true: impl FnOnce() -> Self, if_false: impl FnOnce() -> Self) -> Self {
         if mask {
             if_true()
@@ -71,6 +79,10 @@ impl IkNumber for f64 {
     #[inline(always)]
     fn abs(self) -> Self {
         libm::fabs(self)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        libm::sqrt(self)
     }
     #[inline(always)]
     fn atan2(self, x: Self) -> Self {
@@ -102,6 +114,10 @@ impl IkNumber for F64x4 {
         self.0.simd_lt(other.0)
     }
     #[inline(always)]
+    fn le(self, other: Self) -> wide::f64x4 {
+        self.0.simd_le(other.0)
+    }
+    #[inline(always)]
     fn choose(
         mask: wide::f64x4,
         if_true: impl FnOnce() -> Self,
@@ -118,6 +134,10 @@ impl IkNumber for F64x4 {
     #[inline(always)]
     fn abs(self) -> Self {
         F64x4(self.0.abs())
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F64x4(self.0.sqrt())
     }
     #[inline(always)]
     fn atan2(self, x: Self) -> Self {

@@ -1,0 +1,179 @@
+//! Four poses of a path solved at once, in [`F64x4`] lanes, on the branch
+//! of the sample before them: [`SphericalWristIk::nearest`]'s answer, bit
+//! for bit, wherever it can be shown to be that answer without the poses
+//! before (issue 10: the analysis through batches).
+//!
+//! Along a path every sample continues the previous sample's branch, so
+//! the lanes solve that one branch for four poses with the generic solver
+//! ([`IkNumber`]), and keep of the other branches what bounds their
+//! distance from below: the other shoulder's `q1`, the other elbow's `q2`,
+//! `q3`, the other wrist's `q4`, `q5` (the partial sums that the pruned
+//! search compares). Then, sample after sample, [`LaneSolutions::accept`]
+//! takes lane `k` when its solution passed the forward-kinematics check and
+//! is strictly nearer to the previous sample than each bound: then it is
+//! the verified solution nearest to it, which is what the search returns.
+//! Otherwise (a tie, another branch nearer, a lane where the solver would
+//! take a joint from the previous sample: joint 1 free, joint 2 free, the
+//! wrist singular, the wrist centre inside the shoulder offset, or out of
+//! reach) the caller solves that sample alone, as before.
+
+use super::{square, unwrap_to, verified, Branch, NearSolution, SphericalWristIk};
+use crate::all_finite;
+use crate::kinematics::forward::WorldFrames;
+use nalgebra::{SVector, Vector3};
+use robodyn_core::lanes::F64x4;
+use robodyn_core::Transform;
+
+/// Four poses solved on one branch (see the module docs).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct LaneSolutions {
+    /// per lane: joints 1-6 of the branch, each in `[-pi, pi]`
+    q: [[f64; 6]; 4],
+    /// per lane: the other shoulder's `q1`, the other elbow's `q2`, `q3`,
+    /// the other wrist's `q4`, `q5`
+    others: [[f64; 5]; 4],
+    /// per lane: the world frames of the solution
+    frames: [WorldFrames<6>; 4],
+    /// per lane: verified, and solved without the previous sample
+    usable: [bool; 4],
+}
+
+/// `(this branch's, the other's)` of a choice's pair (bit 0 first).
+fn ours<X>([unflipped, flipped]: [X; 2], is_flipped: bool) -> (X, X) {
+    if is_flipped {
+        (flipped, unflipped)
+    } else {
+        (unflipped, flipped)
+    }
+}
+
+/// Lane `lane` of each entry of a frame.
+fn frame_lane(frame: &Transform<F64x4>, lane: usize) -> Transform<f64> {
+    Transform {
+        rotation: frame.rotation.map(|x| x.to_array()[lane]),
+        translation: frame.translation.map(|x| x.to_array()[lane]),
+    }
+}
+
+impl SphericalWristIk {
+    /// `targets` (tool poses in the world) solved on `branch` in lanes.
+    pub(crate) fn solve_in_lanes(
+        &self,
+        targets: &[Transform<f64>; 4],
+        branch: Branch,
+    ) -> LaneSolutions {
+        let g = &self.geometry;
+        let k = F64x4::splat;
+        let pack =
+            |entry: fn(&Transform<f64>) -> f64| F64x4::from_array(targets.each_ref().map(entry));
+        let target = Transform {
+            rotation: nalgebra::Matrix3::from_fn(|r, c| {
+                F64x4::from_array(targets.each_ref().map(|t| t.rotation[(r, c)]))
+            }),
+            translation: Vector3::new(
+                pack(|t| t.translation.x),
+                pack(|t| t.translation.y),
+                pack(|t| t.translation.z),
+            ),
+        };
+        let lift = super::branches::lift;
+        // As `solve_near_frame`: body 6 in frame 0, the wrist centre in the
+        // frame of axis 1.
+        let t06 = lift(&self.base_inverse).then(&target).then(&lift(&self.tool_inverse));
+        let p = lift(&g.first_inverse).apply(&t06.apply(&g.wrist_in_6.map(k)));
+
+        // Joints taken from the previous sample (0 here) make a lane unusable.
+        let kept = k(0.0);
+        let setup = self.arm_setup_of(&p);
+        let theta1 = self.theta1(&setup, kept);
+        let (theta1, theta1_other) = ours(theta1, branch.shoulder_flipped);
+        let elbows = self.elbows_of(&setup, branch.shoulder_flipped, theta1, kept);
+        let (arm, arm_other) = ours(elbows.arms, branch.elbow_flipped);
+        let arm = self.arm_pose(arm, &t06.rotation);
+        let shared = self.wrist_shared(&arm.m);
+        let start = self.wrist_start(&shared, branch.wrist_flipped, kept);
+        let other_start = self.wrist_start(&shared, !branch.wrist_flipped, kept);
+        let wrist = self.wrist_finish(&arm.m, &start);
+        let mut bodies = [Transform::<F64x4>::identity(); 6];
+        let mut tool = Transform::<F64x4>::identity();
+        let (position, rotation) = self.check_of(&arm, &wrist, &target, &mut bodies, &mut tool);
+        let unusable = setup.inside_offset
+            | setup.on_axis_1
+            | elbows.out_of_reach
+            | elbows.too_close
+            | elbows.degenerate
+            | shared.singular;
+
+        let q1_other = super::wrap(theta1_other - k(g.offsets[0]));
+        let lane_of = |x: F64x4, lane: usize| x.to_array()[lane];
+        let (unusable, position, rotation) =
+            (unusable.to_array(), position.to_array(), rotation.to_array());
+        let mut out = LaneSolutions {
+            q: [[0.0; 6]; 4],
+            others: [[0.0; 5]; 4],
+            frames: [WorldFrames::IDENTITY; 4],
+            usable: [false; 4],
+        };
+        for lane in 0..4 {
+            let [q1, q2, q3] = arm.q.map(|x| lane_of(x, lane));
+            let [q4, q5, q6] = wrist.q.map(|x| lane_of(x, lane));
+            out.q[lane] = [q1, q2, q3, q4, q5, q6];
+            let [_, q2_other, q3_other] = arm_other.map(|x| lane_of(x, lane));
+            let [q4_other, q5_other] = other_start.q.map(|x| lane_of(x, lane));
+            out.others[lane] = [lane_of(q1_other, lane), q2_other, q3_other, q4_other, q5_other];
+            let frames = &mut out.frames[lane];
+            for (frame, lanes) in frames.bodies.iter_mut().zip(&bodies) {
+                *frame = frame_lane(lanes, lane);
+            }
+            frames.tool = frame_lane(&tool, lane);
+            out.usable[lane] =
+                unusable[lane].to_bits() == 0 && verified((position[lane], rotation[lane]));
+        }
+        out
+    }
+}
+
+impl LaneSolutions {
+    /// Lane `lane` as the solution continuing `previous` (what
+    /// [`SphericalWristIk::solve_near`] gives, frames included) into `out`;
+    /// `false` (and `out` untouched) where that cannot be shown (see the
+    /// module docs): the caller solves that pose alone.
+    pub(crate) fn accept(
+        &self,
+        ik: &SphericalWristIk,
+        lane: usize,
+        previous: &SVector<f64, 6>,
+        out: &mut NearSolution,
+    ) -> bool {
+        let (Some(q), Some(others), Some(frames), Some(true)) = (
+            self.q.get(lane),
+            self.others.get(lane),
+            self.frames.get(lane),
+            self.usable.get(lane).copied(),
+        ) else {
+            return false;
+        };
+        if !all_finite(previous.as_slice()) {
+            return false;
+        }
+        // The partial sums of the pruned search, in its order.
+        let p = previous;
+        let term = |i: usize, q: f64| square(unwrap_to(q, p[i]) - p[i]);
+        let [q1, q2, q3, q4, q5, q6] = *q;
+        let d1 = term(0, q1);
+        let d3 = d1 + term(1, q2) + term(2, q3);
+        let d5 = d3 + term(3, q4) + term(4, q5);
+        let distance = d5 + term(5, q6);
+        let [q1_other, q2_other, q3_other, q4_other, q5_other] = *others;
+        let other_shoulder = term(0, q1_other);
+        let other_elbow = d1 + term(1, q2_other) + term(2, q3_other);
+        let other_wrist = d3 + term(3, q4_other) + term(4, q5_other);
+        if !(distance < other_shoulder && distance < other_elbow && distance < other_wrist) {
+            return false;
+        }
+        out.q = SVector::<f64, 6>::from(*q).zip_map(previous, unwrap_to);
+        out.frames = *frames;
+        out.wrist_centre = ik.wrist_centre_of(&out.frames);
+        true
+    }
+}
