@@ -129,8 +129,11 @@ macro_rules! lanes {
                 Self::splat(0.0)
             }
 
+            #[inline(always)]
             fn is_zero(&self) -> bool {
-                self.to_array().iter().all(|x| *x == 0.0)
+                // nalgebra's matrix products ask this of their constant
+                // factors in their inner loops: it has to inline.
+                self.0.simd_eq(<$simd>::splat(0.0)).all()
             }
         }
 

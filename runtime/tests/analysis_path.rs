@@ -509,3 +509,54 @@ fn the_batched_analysis_sees_every_sample_in_order_up_to_a_failure() {
         }
     }
 }
+
+#[test]
+fn a_line_sampled_in_blocks_is_the_line_sampled_one_at_a_time() {
+    // `LineSampler::sample_block` solves up to four samples' inverse
+    // kinematics in SIMD lanes: every sample, and every error, must be
+    // what one `sample` call each gives, bit for bit. Blocks of every
+    // length (one and five go one at a time), along the paper's path
+    // (the first block before any sample: no branch to continue yet) and
+    // along a path through the wrist singularity, which fails partway.
+    let s = scenario();
+    let (arm, singular_line, singular_start) = line_through_the_wrist_singularity();
+    let singular_ik = SphericalWristIk::new(&arm.kinematics).expect("a spherical wrist");
+    let paths =
+        [(&s.line, &s.ik, s.start, 2001), (&singular_line, &singular_ik, singular_start, 201)];
+    let mut blocks_of_lanes = 0;
+    for (line, ik, start, samples) in paths {
+        let times: Vec<f64> =
+            (0..samples).map(|k| line.duration() * k as f64 / (samples - 1) as f64).collect();
+        let mut alone = LineSampler::new(line, ik, &start);
+        let expected: Vec<Sampled<6>> = times.iter().map(|t| alone.sample(*t)).collect();
+        let failed_at = expected.iter().position(Result::is_err);
+        let mut blocks = LineSampler::new(line, ik, &start);
+        let mut got: Vec<Sampled<6>> = Vec::new();
+        let mut first = 0;
+        for length in [1, 2, 3, 4, 5].iter().cycle() {
+            if first >= times.len() {
+                break;
+            }
+            let block = &times[first..(first + length).min(times.len())];
+            blocks_of_lanes += usize::from((2..=4).contains(&block.len()));
+            let mut out: [Option<Sampled<6>>; 5] = [None; 5];
+            blocks.sample_block(block, &mut out);
+            let written: Vec<Sampled<6>> = out.iter().map_while(|slot| *slot).collect();
+            let stop = written.iter().position(Result::is_err);
+            let expected_count = stop.map_or(block.len(), |k| k + 1);
+            assert_eq!(written.len(), expected_count, "block at {first}");
+            got.extend(written);
+            if stop.is_some() {
+                break;
+            }
+            first += length;
+        }
+        let compared = failed_at.map_or(samples, |k| k + 1);
+        assert_eq!(got.len(), compared, "samples up to the first error");
+        for (k, (got, expected)) in got.iter().zip(&expected).enumerate() {
+            assert_eq!(got, expected, "sample {k}");
+        }
+        assert_eq!(failed_at.is_some(), samples == 201, "only the singular path fails");
+    }
+    assert!(blocks_of_lanes > 400, "{blocks_of_lanes} blocks in lanes");
+}

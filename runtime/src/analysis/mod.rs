@@ -53,7 +53,7 @@ pub mod stats;
 pub use load::{joint_torques, joint_torques_at, load_torques, Load, ToolMotion, ToolState};
 pub use path::{
     rpy, sample_cartesian, sample_cartesian_with_tool, sample_joint, CartesianSampler,
-    JointPathSampler, JointSample, LineSampler, PathError, PathFailure, PathSampler,
+    JointPathSampler, JointSample, LineSampler, PathError, PathFailure, PathSampler, Sampled,
 };
 pub use run::{LoadCase, PathAnalysis, PathPoint};
 pub use stats::{JointStatistics, LimitKind, LimitViolation, PathStatistics, SampleError};

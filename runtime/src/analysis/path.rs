@@ -4,11 +4,11 @@
 //! ([`JointPathSampler`]), each with the tool's kinematics for the loads.
 
 use super::load::{ToolMotion, ToolState};
-use crate::kinematics::inverse::NearSolution;
+use crate::kinematics::inverse::{LaneSolutions, NearSolution};
 use crate::kinematics::{
     IkError, SingularityMeasures, SphericalWristIk, ToolKinematics, WristSplit,
 };
-use crate::trajectory::{CartesianLine, JointTrajectory};
+use crate::trajectory::{CartesianLine, CartesianSample, JointTrajectory};
 use core::fmt;
 use nalgebra::{Rotation3, SVector, Vector3, Vector6};
 use robodyn_core::Transform;
@@ -196,7 +196,24 @@ impl<'a> CartesianSampler<'a> {
         previous_q: &SVector<f64, 6>,
         measures: &mut Option<SingularityMeasures>,
     ) -> Result<(JointSample<6>, ToolState<6>), PathError> {
-        let c = line.sample(t);
+        let solve =
+            |target: &Transform<f64>, previous: &SVector<f64, 6>, out: &mut NearSolution| {
+                self.ik.solve_near_frame(target, previous, out)
+            };
+        self.sample_solving(t, &line.sample(t), previous_q, measures, solve)
+    }
+
+    /// [`CartesianSampler::sample_after`] for the line's sample `c` at `t`,
+    /// its inverse kinematics by `solve` (which must give
+    /// [`SphericalWristIk::solve_near`]'s solution, or its error).
+    fn sample_solving(
+        &self,
+        t: f64,
+        c: &CartesianSample,
+        previous_q: &SVector<f64, 6>,
+        measures: &mut Option<SingularityMeasures>,
+        solve: impl FnOnce(&Transform<f64>, &SVector<f64, 6>, &mut NearSolution) -> Result<(), IkError>,
+    ) -> Result<(JointSample<6>, ToolState<6>), PathError> {
         let fail = |e: IkError| PathError {
             t,
             position: c.position,
@@ -208,7 +225,7 @@ impl<'a> CartesianSampler<'a> {
         }
         let target = Transform { rotation: *c.rotation.matrix(), translation: c.position };
         let mut solution = NearSolution::UNSOLVED;
-        self.ik.solve_near_frame(&target, previous_q, &mut solution).map_err(fail)?;
+        solve(&target, previous_q, &mut solution).map_err(fail)?;
         let q = solution.q;
         // Closed form: for this structure J is singular exactly at these.
         let now = self.ik.measures(&q);
@@ -265,8 +282,38 @@ pub trait PathSampler<const N: usize> {
     /// `T`, s: the samples run from 0 to `T`.
     fn duration(&self) -> f64;
     /// The joint state and tool state at `t`, or why there is none.
-    fn sample(&mut self, t: f64) -> Result<(JointSample<N>, ToolState<N>), PathError>;
+    fn sample(&mut self, t: f64) -> Sampled<N>;
+    /// The samples at `times` (increasing) into `out`, in order: what
+    /// [`PathSampler::sample`] gives for each, up to the first error (the
+    /// slots after it are left as they are). The analysis asks for a block
+    /// of samples at a time ([`PathAnalysis::run`]), so that a sampler can
+    /// compute several at once, as [`LineSampler`] solves its inverse
+    /// kinematics in SIMD lanes.
+    ///
+    /// [`PathAnalysis::run`]: super::PathAnalysis::run
+    fn sample_block(&mut self, times: &[f64], out: &mut [Option<Sampled<N>>]) {
+        sample_each(self, times, out);
+    }
 }
+
+/// [`PathSampler::sample_block`] by one [`PathSampler::sample`] a time.
+fn sample_each<const N: usize, P: PathSampler<N> + ?Sized>(
+    sampler: &mut P,
+    times: &[f64],
+    out: &mut [Option<Sampled<N>>],
+) {
+    for (t, slot) in times.iter().zip(out.iter_mut()) {
+        let sampled = sampler.sample(*t);
+        let failed = sampled.is_err();
+        *slot = Some(sampled);
+        if failed {
+            break;
+        }
+    }
+}
+
+/// A path sample: the joint state and tool state, or why there is none.
+pub type Sampled<const N: usize> = Result<(JointSample<N>, ToolState<N>), PathError>;
 
 /// A Cartesian line through closed-form inverse kinematics
 /// ([`CartesianSampler`]), each sample continuing the previous one from a
@@ -302,6 +349,55 @@ impl<'a> LineSampler<'a> {
 impl PathSampler<6> for LineSampler<'_> {
     fn duration(&self) -> f64 {
         self.line.duration()
+    }
+
+    /// Up to four samples with their inverse kinematics in `F64x4` lanes,
+    /// on the previous sample's branch (`kinematics/inverse/lanes.rs`):
+    /// each lane that is provably [`SphericalWristIk::solve_near`]'s
+    /// solution is taken, any other sample is solved alone. The same
+    /// samples as one [`PathSampler::sample`] each, bit for bit.
+    fn sample_block(&mut self, times: &[f64], out: &mut [Option<Sampled<6>>]) {
+        const LANES: usize = 4;
+        // Before the first sample there is no branch to continue; one
+        // sample, or more than a pass, go one at a time.
+        let (Some(measures), Some(last), 2..=LANES) =
+            (self.previous_measures, times.last(), times.len())
+        else {
+            return sample_each(self, times, out);
+        };
+        let poses: [CartesianSample; LANES] =
+            core::array::from_fn(|k| self.line.sample(*times.get(k).unwrap_or(last)));
+        let targets = poses
+            .each_ref()
+            .map(|c| Transform { rotation: *c.rotation.matrix(), translation: c.position });
+        let ik = self.sampler.ik;
+        let mut lanes = LaneSolutions::UNSOLVED;
+        ik.solve_in_lanes(&targets, measures.branch(), &mut lanes);
+        for (lane, ((t, slot), c)) in times.iter().zip(out.iter_mut()).zip(&poses).enumerate() {
+            let solve =
+                |target: &Transform<f64>, previous: &SVector<f64, 6>, out: &mut NearSolution| {
+                    if lanes.accept(ik, lane, previous, out) {
+                        Ok(())
+                    } else {
+                        ik.solve_near_frame(target, previous, out)
+                    }
+                };
+            let sampled = self.sampler.sample_solving(
+                *t,
+                c,
+                &self.previous,
+                &mut self.previous_measures,
+                solve,
+            );
+            if let Ok((sample, _)) = &sampled {
+                self.previous = sample.q;
+            }
+            let failed = sampled.is_err();
+            *slot = Some(sampled);
+            if failed {
+                break;
+            }
+        }
     }
 
     fn sample(&mut self, t: f64) -> Result<(JointSample<6>, ToolState<6>), PathError> {

@@ -5,7 +5,7 @@
 //! sees every sample (for a recorder, a progress bar).
 
 use super::load::{load_torques, Load, ToolState};
-use super::path::{rpy, JointSample, PathError, PathFailure, PathSampler};
+use super::path::{rpy, JointSample, PathError, PathFailure, PathSampler, Sampled};
 use super::stats::PathStatistics;
 use crate::batch::Batch;
 use nalgebra::{SVector, Vector3};
@@ -143,19 +143,13 @@ impl<'d, D> PathAnalysis<'d, D> {
         // Each sampler result stays in the slot it was written to (one is
         // some 700 bytes, and unpacking it into another slot was a copy per
         // sample).
-        type Slot<const N: usize> = Option<Result<(JointSample<N>, ToolState<N>), PathError>>;
-        let mut block: [Slot<N>; LANES] = [None; LANES];
         let mut first = 0;
         while first < self.samples {
-            let mut failed = false;
-            for (k, slot) in block.iter_mut().enumerate() {
-                *slot = None;
-                if failed || first + k >= self.samples {
-                    continue;
-                }
-                *slot = Some(path.sample(self.sample_time(duration, first + k)));
-                failed = matches!(slot, Some(Err(_)));
-            }
+            let mut block: [Option<Sampled<N>>; LANES] = [None; LANES];
+            let count = (self.samples - first).min(LANES);
+            let times: [f64; LANES] =
+                core::array::from_fn(|k| self.sample_time(duration, first + k));
+            path.sample_block(times.get(..count).unwrap_or(&times), &mut block);
             // Empty slots (past the end, after a failure) compute a zero
             // state whose torque is dropped.
             let state = |k: usize, of: fn(&JointSample<N>) -> SVector<f64, N>| match block.get(k) {

@@ -17,12 +17,13 @@
 //! wrist singular, the wrist centre inside the shoulder offset, or out of
 //! reach) the caller solves that sample alone, as before.
 
-use super::{square, unwrap_to, verified, Branch, NearSolution, SphericalWristIk};
+use super::number::IkNumber;
+use super::{square, unwrap_to, Branch, NearSolution, SphericalWristIk, VERIFY_TOLERANCE};
 use crate::all_finite;
 use crate::kinematics::forward::WorldFrames;
-use nalgebra::{SVector, Vector3};
+use nalgebra::SVector;
 use robodyn_core::lanes::F64x4;
-use robodyn_core::Transform;
+use robodyn_core::{Real, Transform};
 
 /// Four poses solved on one branch (see the module docs).
 #[derive(Clone, Copy, Debug)]
@@ -38,6 +39,16 @@ pub(crate) struct LaneSolutions {
     usable: [bool; 4],
 }
 
+impl LaneSolutions {
+    /// Before a solve writes them: no lane usable.
+    pub(crate) const UNSOLVED: LaneSolutions = LaneSolutions {
+        q: [[0.0; 6]; 4],
+        others: [[0.0; 5]; 4],
+        frames: [WorldFrames::IDENTITY; 4],
+        usable: [false; 4],
+    };
+}
+
 /// `(this branch's, the other's)` of a choice's pair (bit 0 first).
 fn ours<X>([unflipped, flipped]: [X; 2], is_flipped: bool) -> (X, X) {
     if is_flipped {
@@ -47,34 +58,29 @@ fn ours<X>([unflipped, flipped]: [X; 2], is_flipped: bool) -> (X, X) {
     }
 }
 
-/// Lane `lane` of each entry of a frame.
-fn frame_lane(frame: &Transform<F64x4>, lane: usize) -> Transform<f64> {
-    Transform {
-        rotation: frame.rotation.map(|x| x.to_array()[lane]),
-        translation: frame.translation.map(|x| x.to_array()[lane]),
+/// Each lane of a frame into that lane's frame (in place, where
+/// [`Real::unpack`] would write whole matrices side by side).
+fn unpack_frame(frame: &Transform<F64x4>, frames: [&mut Transform<f64>; 4]) {
+    for (lane, f) in frames.into_iter().enumerate() {
+        f.rotation = frame.rotation.map(|x| x.lane(lane));
+        f.translation = frame.translation.map(|x| x.lane(lane));
     }
 }
 
 impl SphericalWristIk {
-    /// `targets` (tool poses in the world) solved on `branch` in lanes.
+    /// `targets` (tool poses in the world) solved on `branch` in lanes,
+    /// into `out` (in place: it holds four solutions' frames, some 2.7 KB).
     pub(crate) fn solve_in_lanes(
         &self,
         targets: &[Transform<f64>; 4],
         branch: Branch,
-    ) -> LaneSolutions {
+        out: &mut LaneSolutions,
+    ) {
         let g = &self.geometry;
         let k = F64x4::splat;
-        let pack =
-            |entry: fn(&Transform<f64>) -> f64| F64x4::from_array(targets.each_ref().map(entry));
         let target = Transform {
-            rotation: nalgebra::Matrix3::from_fn(|r, c| {
-                F64x4::from_array(targets.each_ref().map(|t| t.rotation[(r, c)]))
-            }),
-            translation: Vector3::new(
-                pack(|t| t.translation.x),
-                pack(|t| t.translation.y),
-                pack(|t| t.translation.z),
-            ),
+            rotation: F64x4::pack(&targets.each_ref().map(|t| t.rotation)),
+            translation: F64x4::pack(&targets.each_ref().map(|t| t.translation)),
         };
         let lift = super::branches::lift;
         // As `solve_near_frame`: body 6 in frame 0, the wrist centre in the
@@ -105,31 +111,37 @@ impl SphericalWristIk {
             | shared.singular;
 
         let q1_other = super::wrap(theta1_other - k(g.offsets[0]));
-        let lane_of = |x: F64x4, lane: usize| x.to_array()[lane];
-        let (unusable, position, rotation) =
-            (unusable.to_array(), position.to_array(), rotation.to_array());
-        let mut out = LaneSolutions {
-            q: [[0.0; 6]; 4],
-            others: [[0.0; 5]; 4],
-            frames: [WorldFrames::IDENTITY; 4],
-            usable: [false; 4],
-        };
-        for lane in 0..4 {
-            let [q1, q2, q3] = arm.q.map(|x| lane_of(x, lane));
-            let [q4, q5, q6] = wrist.q.map(|x| lane_of(x, lane));
-            out.q[lane] = [q1, q2, q3, q4, q5, q6];
-            let [_, q2_other, q3_other] = arm_other.map(|x| lane_of(x, lane));
-            let [q4_other, q5_other] = other_start.q.map(|x| lane_of(x, lane));
-            out.others[lane] = [lane_of(q1_other, lane), q2_other, q3_other, q4_other, q5_other];
-            let frames = &mut out.frames[lane];
-            for (frame, lanes) in frames.bodies.iter_mut().zip(&bodies) {
-                *frame = frame_lane(lanes, lane);
+        let unpack = |lanes: &[F64x4], out: &mut [[f64; 6]; 4], first: usize| {
+            for (i, x) in lanes.iter().enumerate() {
+                for (row, value) in out.iter_mut().zip(x.to_array()) {
+                    if let Some(slot) = row.get_mut(first + i) {
+                        *slot = value;
+                    }
+                }
             }
-            frames.tool = frame_lane(&tool, lane);
-            out.usable[lane] =
-                unusable[lane].to_bits() == 0 && verified((position[lane], rotation[lane]));
+        };
+        unpack(&arm.q, &mut out.q, 0);
+        unpack(&wrist.q, &mut out.q, 3);
+        let [_, q2_other, q3_other] = arm_other;
+        let [q4_other, q5_other] = other_start.q;
+        let mut others = [[0.0; 6]; 4];
+        unpack(&[q1_other, q2_other, q3_other, q4_other, q5_other], &mut others, 0);
+        for (out, others) in out.others.iter_mut().zip(others) {
+            let [q1, q2, q3, q4, q5, _] = others;
+            *out = [q1, q2, q3, q4, q5];
         }
-        out
+        for (i, lanes) in bodies.iter().enumerate() {
+            let frames = out.frames.each_mut().map(|f| f.bodies.get_mut(i));
+            if let [Some(a), Some(b), Some(c), Some(d)] = frames {
+                unpack_frame(lanes, [a, b, c, d]);
+            }
+        }
+        unpack_frame(&tool, out.frames.each_mut().map(|f| &mut f.tool));
+        let verified_lanes = position.le(k(VERIFY_TOLERANCE)) & rotation.le(k(VERIFY_TOLERANCE));
+        let usable = (verified_lanes & !unusable).to_array();
+        for (usable, lane) in out.usable.iter_mut().zip(usable) {
+            *usable = lane.to_bits() != 0;
+        }
     }
 }
 

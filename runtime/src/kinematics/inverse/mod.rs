@@ -543,7 +543,8 @@ mod tests {
                 if far {
                     previous[0] += PI;
                 }
-                let lanes = ik.solve_in_lanes(&targets, ik.branch_of(&previous));
+                let mut lanes = LaneSolutions::UNSOLVED;
+                ik.solve_in_lanes(&targets, ik.branch_of(&previous), &mut lanes);
                 for (lane, target) in targets.iter().enumerate() {
                     let mut alone = NearSolution::UNSOLVED;
                     ik.solve_near_frame(target, &previous, &mut alone).unwrap();
