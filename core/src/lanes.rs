@@ -399,7 +399,7 @@ impl F64x4 {
     }
 
     /// `(sin, cos)` of each lane, `libm::sincos` bit for bit
-    /// ([`crate::libm_lanes`]). ([`crate::Real::sin_cos`] is robodyn's own
+    /// ([`crate::libm_lanes`]). ([`crate::Scalar::sin_cos`] is robodyn's own
     /// kernel, which the dynamics take: within 1 ulp of this.)
     #[inline(always)]
     pub fn libm_sincos(self) -> (Self, Self) {

@@ -458,13 +458,8 @@ mod tests {
         use robodyn_core::lanes::F64x4;
         let ik = SphericalWristIk::new(&puma()).unwrap();
         let [.., dh5, dh6] = &ik.geometry.table;
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut uniform = move |scale: f64| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            scale * (2.0 * (state >> 11) as f64 / (1u64 << 53) as f64 - 1.0)
-        };
+        let mut rng = robodyn_testkit::Rng::new(0x9e37_79b9);
+        let mut uniform = move |scale: f64| rng.uniform(-scale, scale);
         let bits = |x: f64| x.to_bits();
         let mut singular_lanes = 0;
         for round in 0..20_000 {
