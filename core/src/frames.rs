@@ -296,6 +296,7 @@ pub struct Transform<S: Scalar> {
 
 impl<S: Scalar> Transform<S> {
     /// The identity.
+    #[inline]
     pub fn identity() -> Self {
         Transform { rotation: Matrix3::identity(), translation: Vector3::zeros() }
     }

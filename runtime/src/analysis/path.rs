@@ -303,10 +303,7 @@ fn sample_each<const N: usize, P: PathSampler<N> + ?Sized>(
     out: &mut [Option<Sampled<N>>],
 ) {
     for (t, slot) in times.iter().zip(out.iter_mut()) {
-        let sampled = sampler.sample(*t);
-        let failed = sampled.is_err();
-        *slot = Some(sampled);
-        if failed {
+        if slot.insert(sampler.sample(*t)).is_err() {
             break;
         }
     }
@@ -382,20 +379,17 @@ impl PathSampler<6> for LineSampler<'_> {
                         ik.solve_near_frame(target, previous, out)
                     }
                 };
-            let sampled = self.sampler.sample_solving(
+            // Written straight into its slot (a sample is some 700 bytes).
+            let sampled = slot.insert(self.sampler.sample_solving(
                 *t,
                 c,
                 &self.previous,
                 &mut self.previous_measures,
                 solve,
-            );
-            if let Ok((sample, _)) = &sampled {
-                self.previous = sample.q;
-            }
-            let failed = sampled.is_err();
-            *slot = Some(sampled);
-            if failed {
-                break;
+            ));
+            match sampled {
+                Ok((sample, _)) => self.previous = sample.q,
+                Err(_) => break,
             }
         }
     }

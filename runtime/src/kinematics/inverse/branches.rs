@@ -450,12 +450,12 @@ impl SphericalWristIk {
             Step::revolute(b5, s5, c5),
             Step::revolute(b6, s6, c6),
         ];
-        let mut current = lift(&self.kin.base);
+        let mut current = Transform::constant(&self.kin.base);
         for (frame, step) in bodies.iter_mut().zip(&steps) {
             current = current.then_step(step);
             *frame = current;
         }
-        *tool = current.then(&lift(&self.kin.tool));
+        *tool = current.then(&Transform::constant(&self.kin.tool));
         // `norm` and `amax` as nalgebra computes them on `f64`: the sum of
         // squares in order, the largest `|entry|` (NaN entries skipped).
         let d = tool.translation - target.translation;
@@ -465,14 +465,6 @@ impl SphericalWristIk {
             T::choose(largest.lt(e), || e, || largest)
         });
         (position, rotation)
-    }
-}
-
-/// A frame of `f64` constants on any number.
-pub(super) fn lift<T: IkNumber>(frame: &Transform<f64>) -> Transform<T> {
-    Transform {
-        rotation: frame.rotation.map(T::constant),
-        translation: frame.translation.map(T::constant),
     }
 }
 

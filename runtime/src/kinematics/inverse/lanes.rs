@@ -82,11 +82,11 @@ impl SphericalWristIk {
             rotation: F64x4::pack(&targets.each_ref().map(|t| t.rotation)),
             translation: F64x4::pack(&targets.each_ref().map(|t| t.translation)),
         };
-        let lift = super::branches::lift;
         // As `solve_near_frame`: body 6 in frame 0, the wrist centre in the
         // frame of axis 1.
-        let t06 = lift(&self.base_inverse).then(&target).then(&lift(&self.tool_inverse));
-        let p = lift(&g.first_inverse).apply(&t06.apply(&g.wrist_in_6.map(k)));
+        let constant = Transform::<F64x4>::constant;
+        let t06 = constant(&self.base_inverse).then(&target).then(&constant(&self.tool_inverse));
+        let p = constant(&g.first_inverse).apply(&t06.apply(&g.wrist_in_6.map(k)));
 
         // Joints taken from the previous sample (0 here) make a lane unusable.
         let kept = k(0.0);
