@@ -223,7 +223,7 @@ impl<'a> CartesianSampler<'a> {
         if !t.is_finite() {
             return Err(fail(IkError::NonFinite));
         }
-        let target = Transform { rotation: *c.rotation.matrix(), translation: c.position };
+        let target = tool_target(c);
         let mut solution = NearSolution::UNSOLVED;
         solve(&target, previous_q, &mut solution).map_err(fail)?;
         let q = solution.q;
@@ -273,6 +273,11 @@ impl<'a> CartesianSampler<'a> {
             },
         ))
     }
+}
+
+/// The tool frame a line's sample asks the inverse kinematics for.
+fn tool_target(c: &CartesianSample) -> Transform<f64> {
+    Transform { rotation: *c.rotation.matrix(), translation: c.position }
 }
 
 /// A path the analysis samples: the joint state and the tool's kinematics
@@ -364,9 +369,7 @@ impl PathSampler<6> for LineSampler<'_> {
         };
         let poses: [CartesianSample; LANES] =
             core::array::from_fn(|k| self.line.sample(*times.get(k).unwrap_or(last)));
-        let targets = poses
-            .each_ref()
-            .map(|c| Transform { rotation: *c.rotation.matrix(), translation: c.position });
+        let targets = poses.each_ref().map(tool_target);
         let ik = self.sampler.ik;
         let mut lanes = LaneSolutions::UNSOLVED;
         ik.solve_in_lanes(&targets, measures.branch(), &mut lanes);
