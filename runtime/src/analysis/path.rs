@@ -397,7 +397,7 @@ impl PathSampler<6> for LineSampler<'_> {
         }
     }
 
-    fn sample(&mut self, t: f64) -> Result<(JointSample<6>, ToolState<6>), PathError> {
+    fn sample(&mut self, t: f64) -> Sampled<6> {
         // The result as it came (no unpacking and repacking: a copy of some
         // 600 bytes per sample).
         let sampled =

@@ -5,10 +5,10 @@
 //!
 //! Along a path every sample continues the previous sample's branch, so
 //! the lanes solve that one branch for four poses with the generic solver
-//! ([`IkNumber`]), and keep of the other branches what bounds their
-//! distance from below: the other shoulder's `q1`, the other elbow's `q2`,
-//! `q3`, the other wrist's `q4`, `q5` (the partial sums that the pruned
-//! search compares). Then, sample after sample, [`LaneSolutions::accept`]
+//! ([`IkNumber`](super::number::IkNumber)), and keep of the other branches
+//! what bounds their distance from below: the other shoulder's `q1`, the
+//! other elbow's `q2`, `q3`, the other wrist's `q4`, `q5` (the partial sums
+//! that the pruned search compares). Then, sample after sample, [`LaneSolutions::accept`]
 //! takes lane `k` when its solution passed the forward-kinematics check and
 //! is strictly nearer to the previous sample than each bound: then it is
 //! the verified solution nearest to it, which is what the search returns.
@@ -17,8 +17,7 @@
 //! wrist singular, the wrist centre inside the shoulder offset, or out of
 //! reach) the caller solves that sample alone, as before.
 
-use super::number::IkNumber;
-use super::{square, unwrap_to, Branch, NearSolution, SphericalWristIk, VERIFY_TOLERANCE};
+use super::{square, unwrap_to, verified, Branch, NearSolution, SphericalWristIk};
 use crate::all_finite;
 use crate::kinematics::forward::WorldFrames;
 use nalgebra::SVector;
@@ -55,6 +54,17 @@ fn ours<X>([unflipped, flipped]: [X; 2], is_flipped: bool) -> (X, X) {
         (flipped, unflipped)
     } else {
         (unflipped, flipped)
+    }
+}
+
+/// Joint values of four lanes into each lane's row, from entry `first` on.
+fn unpack_joints<const N: usize>(lanes: &[F64x4], rows: &mut [[f64; N]; 4], first: usize) {
+    for (i, x) in lanes.iter().enumerate() {
+        for (row, value) in rows.iter_mut().zip(x.to_array()) {
+            if let Some(slot) = row.get_mut(first + i) {
+                *slot = value;
+            }
+        }
     }
 }
 
@@ -111,25 +121,11 @@ impl SphericalWristIk {
             | shared.singular;
 
         let q1_other = super::wrap(theta1_other - k(g.offsets[0]));
-        let unpack = |lanes: &[F64x4], out: &mut [[f64; 6]; 4], first: usize| {
-            for (i, x) in lanes.iter().enumerate() {
-                for (row, value) in out.iter_mut().zip(x.to_array()) {
-                    if let Some(slot) = row.get_mut(first + i) {
-                        *slot = value;
-                    }
-                }
-            }
-        };
-        unpack(&arm.q, &mut out.q, 0);
-        unpack(&wrist.q, &mut out.q, 3);
+        unpack_joints(&arm.q, &mut out.q, 0);
+        unpack_joints(&wrist.q, &mut out.q, 3);
         let [_, q2_other, q3_other] = arm_other;
         let [q4_other, q5_other] = other_start.q;
-        let mut others = [[0.0; 6]; 4];
-        unpack(&[q1_other, q2_other, q3_other, q4_other, q5_other], &mut others, 0);
-        for (out, others) in out.others.iter_mut().zip(others) {
-            let [q1, q2, q3, q4, q5, _] = others;
-            *out = [q1, q2, q3, q4, q5];
-        }
+        unpack_joints(&[q1_other, q2_other, q3_other, q4_other, q5_other], &mut out.others, 0);
         for (i, lanes) in bodies.iter().enumerate() {
             let frames = out.frames.each_mut().map(|f| f.bodies.get_mut(i));
             if let [Some(a), Some(b), Some(c), Some(d)] = frames {
@@ -137,8 +133,7 @@ impl SphericalWristIk {
             }
         }
         unpack_frame(&tool, out.frames.each_mut().map(|f| &mut f.tool));
-        let verified_lanes = position.le(k(VERIFY_TOLERANCE)) & rotation.le(k(VERIFY_TOLERANCE));
-        let usable = (verified_lanes & !unusable).to_array();
+        let usable = (verified((position, rotation)) & !unusable).to_array();
         for (usable, lane) in out.usable.iter_mut().zip(usable) {
             *usable = lane.to_bits() != 0;
         }

@@ -339,9 +339,10 @@ impl SphericalWristIk {
     }
 }
 
-/// Both errors within [`VERIFY_TOLERANCE`].
-fn verified((position, rotation): (f64, f64)) -> bool {
-    position <= VERIFY_TOLERANCE && rotation <= VERIFY_TOLERANCE
+/// Both errors within [`VERIFY_TOLERANCE`] (NaN is not).
+fn verified<T: IkNumber>((position, rotation): (T, T)) -> T::Mask {
+    let tolerance = T::constant(VERIFY_TOLERANCE);
+    position.le(tolerance) & rotation.le(tolerance)
 }
 
 /// `|a - b|²`, summed joint by joint in order (so that the partial sums
