@@ -560,3 +560,55 @@ fn a_line_sampled_in_blocks_is_the_line_sampled_one_at_a_time() {
     }
     assert!(blocks_of_lanes > 400, "{blocks_of_lanes} blocks in lanes");
 }
+
+#[test]
+fn a_block_that_meets_the_singularity_stops_where_one_sample_at_a_time_does() {
+    // In a block the lanes' samples are checked for singularities in order,
+    // before any rates are solved: a sample within the tolerance of the
+    // wrist singularity, or past it from the sample before (a branch
+    // change), must stop the block there, in whichever lane it falls, with
+    // the samples before it and the error that one `sample` call each gives.
+    let (arm, line, start) = line_through_the_wrist_singularity();
+    let ik = SphericalWristIk::new(&arm.kinematics).expect("a spherical wrist");
+    // The line is symmetric: `q5` passes 0 at its middle.
+    let middle = line.duration() / 2.0;
+    let step = 0.004;
+    let mut stops = [0; 4];
+    for lane in 0..4 {
+        // Before the singularity (no error), within its tolerance (at
+        // `1e-12` the lanes see the wrist as singular and that sample is
+        // solved alone; at `1e-9` and `3e-7` they do not, and the lanes'
+        // singularity check stops the block), and past it.
+        for offset in [-0.002, -1e-12, -1e-9, -3e-7, 0.003] {
+            let times: [f64; 4] =
+                core::array::from_fn(|k| middle + offset + (k as f64 - lane as f64) * step);
+            let before = times[0] - step;
+            let mut alone = LineSampler::new(&line, &ik, &start);
+            let mut blocks = LineSampler::new(&line, &ik, &start);
+            for sampler in [&mut alone, &mut blocks] {
+                sampler.sample(0.0).expect("the start is regular");
+                sampler.sample(before).expect("the sample before the block is regular");
+            }
+            let mut expected: Vec<Sampled<6>> = Vec::new();
+            for t in times {
+                let sampled = alone.sample(t);
+                expected.push(sampled);
+                if sampled.is_err() {
+                    break;
+                }
+            }
+            let mut out: [Option<Sampled<6>>; 4] = [None; 4];
+            blocks.sample_block(&times, &mut out);
+            let got: Vec<Sampled<6>> = out.iter().map_while(|slot| *slot).collect();
+            assert_eq!(got, expected, "lane {lane}, offset {offset}");
+            if let Some(k) = expected.iter().position(Result::is_err) {
+                stops[k] += 1;
+            }
+        }
+    }
+    // Where blocks stopped: in each lane three times within the tolerance
+    // and once with the offset past the singularity (a branch change from
+    // the sample before); in lanes 1 to 3 also once where the lane before
+    // was 0.002 before the singularity and this one is past it.
+    assert_eq!(stops, [4, 5, 5, 5], "blocks stopped per lane");
+}

@@ -6,12 +6,13 @@
 use super::load::{ToolMotion, ToolState};
 use crate::kinematics::inverse::{LaneSolutions, NearSolution};
 use crate::kinematics::{
-    IkError, SingularityMeasures, SphericalWristIk, ToolKinematics, WristSplit,
+    IkError, SingularityMeasures, SphericalWristIk, ToolKinematics, ToolRates,
 };
 use crate::trajectory::{CartesianLine, CartesianSample, JointTrajectory};
 use core::fmt;
 use nalgebra::{Rotation3, SVector, Vector3, Vector6};
-use robodyn_core::Transform;
+use robodyn_core::lanes::F64x4;
+use robodyn_core::{Real, Transform};
 
 /// The joint state at one time of a path. (Unlike
 /// [`crate::trajectory::JointSample`] it carries its time and no jerk.)
@@ -160,7 +161,7 @@ pub fn sample_cartesian_with_tool(
 /// the branch continuing the previous sample, verified by one forward
 /// kinematics, whose world frames give `J`), the closed-form singularity
 /// check, both solves by `J`'s block structure at the wrist centre (two
-/// 3 x 3 inverses, see `chain::WristSplit`), and `Jd qd` by a recursion over
+/// 3 x 3 inverses, `kinematics::rates`), and `Jd qd` by a recursion over
 /// those frames (no second pass).
 #[derive(Clone, Copy, Debug)]
 pub struct CartesianSampler<'a> {
@@ -213,66 +214,90 @@ impl<'a> CartesianSampler<'a> {
         previous_q: &SVector<f64, 6>,
         measures: &mut Option<SingularityMeasures>,
         solve: impl FnOnce(&Transform<f64>, &SVector<f64, 6>, &mut NearSolution) -> Result<(), IkError>,
-    ) -> Result<(JointSample<6>, ToolState<6>), PathError> {
-        let fail = |e: IkError| PathError {
-            t,
-            position: c.position,
-            rpy: rpy(&c.rotation),
-            reason: PathFailure::Kinematics(e),
-        };
+    ) -> Sampled<6> {
         if !t.is_finite() {
-            return Err(fail(IkError::NonFinite));
+            return Err(failure(t, c, IkError::NonFinite));
         }
-        let target = tool_target(c);
         let mut solution = NearSolution::UNSOLVED;
-        solve(&target, previous_q, &mut solution).map_err(fail)?;
-        let q = solution.q;
+        solve(&tool_target(c), previous_q, &mut solution).map_err(|e| failure(t, c, e))?;
+        let now = self.checked(t, c, &solution.q, measures.as_ref())?;
+        let (xd, xdd) = twists(c);
+        let frames = &solution.frames;
+        let bodies = self.ik.kinematics().bodies();
+        let rates =
+            ToolRates::of(bodies, &frames.bodies, &frames.tool, &solution.wrist_centre, &xd, &xdd);
+        let sampled = sampled(t, c, solution.q, &rates, frames.tool.translation);
+        if sampled.is_ok() {
+            *measures = Some(now);
+        }
+        sampled
+    }
+
+    /// The singularity checks of joints `q` at `t`, after a sample whose
+    /// measures are `before`: this sample's measures, or the error.
+    fn checked(
+        &self,
+        t: f64,
+        c: &CartesianSample,
+        q: &SVector<f64, 6>,
+        before: Option<&SingularityMeasures>,
+    ) -> Result<SingularityMeasures, PathError> {
         // Closed form: for this structure J is singular exactly at these.
-        let now = self.ik.measures(&q);
+        let now = self.ik.measures(q);
         if let Some(e) = self.ik.singularity_of(&now) {
-            return Err(fail(e));
+            return Err(failure(t, c, e));
         }
         // And between two samples, wherever they fall.
-        if let Some(e) = measures.as_ref().and_then(|before| self.ik.branch_change(before, &now)) {
-            return Err(fail(e));
+        if let Some(e) = before.and_then(|before| self.ik.branch_change(before, &now)) {
+            return Err(failure(t, c, e));
         }
-        let v = &c.velocity;
-        let w = &c.angular_velocity;
-        let a = &c.acceleration;
-        let wd = &c.angular_acceleration;
-        let xd = Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z);
-        let xdd = Vector6::new(a.x, a.y, a.z, wd.x, wd.y, wd.z);
-
-        let bodies = self.ik.kinematics().bodies();
-        let frames = &solution.frames;
-        let singular = || {
-            fail(IkError::SingularJacobian {
-                smallest_singular_value: 0.0,
-                condition: f64::INFINITY,
-            })
-        };
-        let split = WristSplit::new(frames, &solution.wrist_centre).ok_or_else(singular)?;
-        let qd = split.solve(&xd).ok_or_else(singular)?;
-        let qdd =
-            split.solve(&(xdd - frames.bias_acceleration(bodies, &qd))).ok_or_else(singular)?;
-        *measures = Some(now);
-        // One expression, built where the caller receives it (a named
-        // `ToolState` first was one more copy of it per sample).
-        Ok((
-            JointSample { t, q, qd, qdd },
-            ToolState {
-                jacobian: frames.jacobian(bodies),
-                motion: ToolMotion {
-                    // Where the solved joints put the tool (the commanded pose
-                    // to within the inverse kinematics' check).
-                    position: frames.tool.translation,
-                    rotation: c.rotation,
-                    twist: xd,
-                    acceleration: xdd,
-                },
-            },
-        ))
+        Ok(now)
     }
+}
+
+/// The error of the line's sample `c` at `t`.
+fn failure(t: f64, c: &CartesianSample, e: IkError) -> PathError {
+    PathError { t, position: c.position, rpy: rpy(&c.rotation), reason: PathFailure::Kinematics(e) }
+}
+
+/// The tool's twist `xd` and acceleration `xdd` (`[linear; angular]`,
+/// world frame, at the tool point) that a line's sample commands.
+fn twists(c: &CartesianSample) -> (Vector6<f64>, Vector6<f64>) {
+    let v = &c.velocity;
+    let w = &c.angular_velocity;
+    let a = &c.acceleration;
+    let wd = &c.angular_acceleration;
+    (Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z), Vector6::new(a.x, a.y, a.z, wd.x, wd.y, wd.z))
+}
+
+/// The sample of joints `q` at `t` with their rates, the tool where the
+/// joints put it (`position`: the commanded pose to within the inverse
+/// kinematics' check) and the rest of the tool's motion as the line
+/// commands it; an error where the rates have no solution.
+fn sampled(
+    t: f64,
+    c: &CartesianSample,
+    q: SVector<f64, 6>,
+    rates: &ToolRates<f64>,
+    position: Vector3<f64>,
+) -> Sampled<6> {
+    if !rates.solved {
+        return Err(failure(
+            t,
+            c,
+            IkError::SingularJacobian { smallest_singular_value: 0.0, condition: f64::INFINITY },
+        ));
+    }
+    let (twist, acceleration) = twists(c);
+    // One expression, built where the caller receives it (a named
+    // `ToolState` first was one more copy of it per sample).
+    Ok((
+        JointSample { t, q, qd: rates.qd, qdd: rates.qdd },
+        ToolState {
+            jacobian: rates.jacobian,
+            motion: ToolMotion { position, rotation: c.rotation, twist, acceleration },
+        },
+    ))
 }
 
 /// The tool frame a line's sample asks the inverse kinematics for.
@@ -370,20 +395,74 @@ impl PathSampler<6> for LineSampler<'_> {
         let poses: [CartesianSample; LANES] =
             core::array::from_fn(|k| self.line.sample(*times.get(k).unwrap_or(last)));
         let targets = poses.each_ref().map(tool_target);
-        let ik = self.sampler.ik;
+        let sampler = self.sampler;
+        let ik = sampler.ik;
         let mut lanes = LaneSolutions::UNSOLVED;
         ik.solve_in_lanes(&targets, measures.branch(), &mut lanes);
-        for (lane, ((t, slot), c)) in times.iter().zip(out.iter_mut()).zip(&poses).enumerate() {
+
+        // The samples whose joints the lanes give, in order, up to the first
+        // that needs a solve of its own or fails a singularity check: their
+        // rates, too, come from the lanes.
+        let mut joints = [(SVector::zeros(), measures); LANES];
+        let (mut previous, mut before) = (self.previous, measures);
+        let mut taken = 0;
+        let mut failed = None;
+        for ((t, c), slot) in times.iter().zip(&poses).zip(&mut joints) {
+            let Some(q) = lanes.accepted(taken, &previous).filter(|_| t.is_finite()) else {
+                break;
+            };
+            match sampler.checked(*t, c, &q, Some(&before)) {
+                Ok(now) => (previous, before) = (q, now),
+                Err(e) => {
+                    failed = Some(e);
+                    break;
+                }
+            }
+            *slot = (q, before);
+            taken += 1;
+        }
+        if taken > 0 {
+            let commanded = poses.each_ref().map(twists);
+            let rates = ToolRates::of(
+                ik.kinematics().bodies(),
+                &lanes.bodies,
+                &lanes.tool,
+                &lanes.wrist_centre,
+                &F64x4::pack(&commanded.map(|(xd, _)| xd)),
+                &F64x4::pack(&commanded.map(|(_, xdd)| xdd)),
+            )
+            .lanes();
+            let positions = lanes.tool.translation.map(|x| x.to_array());
+            let lane_samples = times.iter().zip(&poses).zip(joints.iter().zip(&rates));
+            for (lane, ((t, c), ((q, now), rates))) in lane_samples.take(taken).enumerate() {
+                let position = positions.map(|x| x.get(lane).copied().unwrap_or(0.0));
+                let Some(slot) = out.get_mut(lane) else { return };
+                if slot.insert(sampled(*t, c, *q, rates, position)).is_err() {
+                    return;
+                }
+                (self.previous, self.previous_measures) = (*q, Some(*now));
+            }
+        }
+        if let Some(e) = failed {
+            if let Some(slot) = out.get_mut(taken) {
+                *slot = Some(Err(e));
+            }
+            return;
+        }
+        // The rest one sample at a time, each lane still taken where it can
+        // be shown to be the solve's answer.
+        let rest = times.iter().zip(out.iter_mut()).zip(&poses).enumerate().skip(taken);
+        for (lane, ((t, slot), c)) in rest {
             let solve =
                 |target: &Transform<f64>, previous: &SVector<f64, 6>, out: &mut NearSolution| {
-                    if lanes.accept(ik, lane, previous, out) {
+                    if lanes.accept(lane, previous, out) {
                         Ok(())
                     } else {
                         ik.solve_near_frame(target, previous, out)
                     }
                 };
             // Written straight into its slot (a sample is some 700 bytes).
-            let sampled = slot.insert(self.sampler.sample_solving(
+            let sampled = slot.insert(sampler.sample_solving(
                 *t,
                 c,
                 &self.previous,

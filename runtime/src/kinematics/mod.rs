@@ -28,5 +28,5 @@ mod rates;
 pub use error::{IkError, Singularity, Unsupported};
 pub use forward::{Kinematics, DEFAULT_SINGULARITY_TOLERANCE};
 pub use inverse::{Branch, IkSolutions, SingularityMeasures, SphericalWristIk, VERIFY_TOLERANCE};
-pub(crate) use rates::WristSplit;
+pub(crate) use rates::ToolRates;
 pub use robodyn_core::kinematics::ToolKinematics;

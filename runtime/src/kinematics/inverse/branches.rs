@@ -164,7 +164,7 @@ impl SphericalWristIk {
             }
         }
         if best.is_some() {
-            out.wrist_centre = self.wrist_centre_of(&out.frames);
+            out.wrist_centre = self.wrist_centre_in(&out.frames.bodies);
         }
         best.is_some()
     }

@@ -19,8 +19,7 @@
 
 use super::{square, unwrap_to, verified, Branch, NearSolution, SphericalWristIk};
 use crate::all_finite;
-use crate::kinematics::forward::WorldFrames;
-use nalgebra::SVector;
+use nalgebra::{Matrix3, SVector, Vector3};
 use robodyn_core::lanes::F64x4;
 use robodyn_core::{Real, Transform};
 
@@ -32,19 +31,33 @@ pub(crate) struct LaneSolutions {
     /// per lane: the other shoulder's `q1`, the other elbow's `q2`, `q3`,
     /// the other wrist's `q4`, `q5`
     others: [[f64; 5]; 4],
-    /// per lane: the world frames of the solution
-    frames: [WorldFrames<6>; 4],
+    /// the world frames of the solutions, one per lane: bodies 1-6
+    pub(crate) bodies: [Transform<F64x4>; 6],
+    /// and the tool
+    pub(crate) tool: Transform<F64x4>,
+    /// the solutions' wrist centres (world frame)
+    pub(crate) wrist_centre: Vector3<F64x4>,
     /// per lane: verified, and solved without the previous sample
     usable: [bool; 4],
 }
 
 impl LaneSolutions {
     /// Before a solve writes them: no lane usable.
-    pub(crate) const UNSOLVED: LaneSolutions = LaneSolutions {
-        q: [[0.0; 6]; 4],
-        others: [[0.0; 5]; 4],
-        frames: [WorldFrames::IDENTITY; 4],
-        usable: [false; 4],
+    pub(crate) const UNSOLVED: LaneSolutions = {
+        let zero = F64x4(wide::f64x4::new([0.0; 4]));
+        let origin = Vector3::new(zero, zero, zero);
+        let frame = Transform {
+            rotation: Matrix3::new(zero, zero, zero, zero, zero, zero, zero, zero, zero),
+            translation: origin,
+        };
+        LaneSolutions {
+            q: [[0.0; 6]; 4],
+            others: [[0.0; 5]; 4],
+            bodies: [frame; 6],
+            tool: frame,
+            wrist_centre: origin,
+            usable: [false; 4],
+        }
     };
 }
 
@@ -65,15 +78,6 @@ fn unpack_joints<const N: usize>(lanes: &[F64x4], rows: &mut [[f64; N]; 4], firs
                 *slot = value;
             }
         }
-    }
-}
-
-/// Each lane of a frame into that lane's frame (in place, where
-/// [`Real::unpack`] would write whole matrices side by side).
-fn unpack_frame(frame: &Transform<F64x4>, frames: [&mut Transform<f64>; 4]) {
-    for (lane, f) in frames.into_iter().enumerate() {
-        f.rotation = frame.rotation.map(|x| x.lane(lane));
-        f.translation = frame.translation.map(|x| x.lane(lane));
     }
 }
 
@@ -110,9 +114,9 @@ impl SphericalWristIk {
         let start = self.wrist_start(&shared, branch.wrist_flipped, kept);
         let other_start = self.wrist_start(&shared, !branch.wrist_flipped, kept);
         let wrist = self.wrist_finish(&arm.m, &start);
-        let mut bodies = [Transform::<F64x4>::identity(); 6];
-        let mut tool = Transform::<F64x4>::identity();
-        let (position, rotation) = self.check_of(&arm, &wrist, &target, &mut bodies, &mut tool);
+        let (position, rotation) =
+            self.check_of(&arm, &wrist, &target, &mut out.bodies, &mut out.tool);
+        out.wrist_centre = self.wrist_centre_in(&out.bodies);
         let unusable = setup.inside_offset
             | setup.on_axis_1
             | elbows.out_of_reach
@@ -126,13 +130,6 @@ impl SphericalWristIk {
         let [_, q2_other, q3_other] = arm_other;
         let [q4_other, q5_other] = other_start.q;
         unpack_joints(&[q1_other, q2_other, q3_other, q4_other, q5_other], &mut out.others, 0);
-        for (i, lanes) in bodies.iter().enumerate() {
-            let frames = out.frames.each_mut().map(|f| f.bodies.get_mut(i));
-            if let [Some(a), Some(b), Some(c), Some(d)] = frames {
-                unpack_frame(lanes, [a, b, c, d]);
-            }
-        }
-        unpack_frame(&tool, out.frames.each_mut().map(|f| &mut f.tool));
         let usable = (verified((position, rotation)) & !unusable).to_array();
         for (usable, lane) in out.usable.iter_mut().zip(usable) {
             *usable = lane.to_bits() != 0;
@@ -141,27 +138,23 @@ impl SphericalWristIk {
 }
 
 impl LaneSolutions {
-    /// Lane `lane` as the solution continuing `previous` (what
-    /// [`SphericalWristIk::solve_near`] gives, frames included) into `out`;
-    /// `false` (and `out` untouched) where that cannot be shown (see the
-    /// module docs): the caller solves that pose alone.
-    pub(crate) fn accept(
+    /// Lane `lane`'s joints as the solution continuing `previous` (what
+    /// [`SphericalWristIk::solve_near`] gives), or `None` where that cannot
+    /// be shown (see the module docs): the caller solves that pose alone.
+    /// The lane's frames are [`LaneSolutions::bodies`] and
+    /// [`LaneSolutions::tool`], its wrist centre [`LaneSolutions::wrist_centre`].
+    pub(crate) fn accepted(
         &self,
-        ik: &SphericalWristIk,
         lane: usize,
         previous: &SVector<f64, 6>,
-        out: &mut NearSolution,
-    ) -> bool {
-        let (Some(q), Some(others), Some(frames), Some(true)) = (
-            self.q.get(lane),
-            self.others.get(lane),
-            self.frames.get(lane),
-            self.usable.get(lane).copied(),
-        ) else {
-            return false;
+    ) -> Option<SVector<f64, 6>> {
+        let (Some(q), Some(others), Some(true)) =
+            (self.q.get(lane), self.others.get(lane), self.usable.get(lane).copied())
+        else {
+            return None;
         };
         if !all_finite(previous.as_slice()) {
-            return false;
+            return None;
         }
         // The partial sums of the pruned search, in its order.
         let p = previous;
@@ -176,11 +169,36 @@ impl LaneSolutions {
         let other_elbow = d1 + term(1, q2_other) + term(2, q3_other);
         let other_wrist = d3 + term(3, q4_other) + term(4, q5_other);
         if !(distance < other_shoulder && distance < other_elbow && distance < other_wrist) {
-            return false;
+            return None;
         }
-        out.q = SVector::<f64, 6>::from(*q).zip_map(previous, unwrap_to);
-        out.frames = *frames;
-        out.wrist_centre = ik.wrist_centre_of(&out.frames);
+        Some(SVector::<f64, 6>::from(*q).zip_map(previous, unwrap_to))
+    }
+
+    /// [`LaneSolutions::accepted`] with the lane's frames and wrist centre,
+    /// into `out` (untouched when `false`).
+    pub(crate) fn accept(
+        &self,
+        lane: usize,
+        previous: &SVector<f64, 6>,
+        out: &mut NearSolution,
+    ) -> bool {
+        let Some(q) = self.accepted(lane, previous) else {
+            return false;
+        };
+        out.q = q;
+        for (frame, lanes) in out.frames.bodies.iter_mut().zip(&self.bodies) {
+            *frame = lane_of(lanes, lane);
+        }
+        out.frames.tool = lane_of(&self.tool, lane);
+        out.wrist_centre = self.wrist_centre.map(|x| x.lane(lane));
         true
+    }
+}
+
+/// Lane `lane` of a frame.
+fn lane_of(frame: &Transform<F64x4>, lane: usize) -> Transform<f64> {
+    Transform {
+        rotation: frame.rotation.map(|x| x.lane(lane)),
+        translation: frame.translation.map(|x| x.lane(lane)),
     }
 }

@@ -46,7 +46,6 @@ use super::forward::{Kinematics, WorldFrames};
 use crate::all_finite;
 use core::f64::consts::PI;
 use nalgebra::{Isometry3, SVector, Vector3};
-use number::IkNumber;
 use robodyn_core::Transform;
 use structure::Geometry;
 
@@ -62,6 +61,7 @@ const WRIST_SINGULAR: f64 = 1e-10;
 pub const VERIFY_TOLERANCE: f64 = 1e-8;
 
 pub(crate) use lanes::LaneSolutions;
+pub(crate) use number::IkNumber;
 pub use singular::SingularityMeasures;
 
 /// One of the up to eight solutions of a pose.
@@ -279,13 +279,17 @@ impl SphericalWristIk {
         })?;
         out.q = q;
         out.frames = self.kin.world_frames(&q);
-        out.wrist_centre = self.wrist_centre_of(&out.frames);
+        out.wrist_centre = self.wrist_centre_in(&out.frames.bodies);
         Ok(())
     }
 
-    /// Where axes 4, 5 and 6 meet, for the world frames of a configuration.
-    fn wrist_centre_of(&self, frames: &WorldFrames<6>) -> Vector3<f64> {
-        frames.bodies[5].apply(&self.geometry.wrist_in_6)
+    /// Where axes 4, 5 and 6 meet, for the world frames of a
+    /// configuration's bodies (one per lane).
+    pub(crate) fn wrist_centre_in<T: IkNumber>(
+        &self,
+        [.., body6]: &[Transform<T>; 6],
+    ) -> Vector3<T> {
+        body6.apply(&self.geometry.wrist_in_6.map(T::constant))
     }
 
     /// Body frame 6 in frame 0 for a tool pose in the world.
@@ -373,14 +377,14 @@ pub(crate) fn unwrap_to(x: f64, reference: f64) -> f64 {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use core::f64::consts::FRAC_PI_2;
     use robodyn_core::body::{build_bodies, BodyModel};
     use robodyn_core::model::{Convention, Joint, JointType, Payload, Pose};
 
     /// The PUMA 560's table (standard D-H, m).
-    fn puma() -> Kinematics<6> {
+    pub(crate) fn puma() -> Kinematics<6> {
         let revolute = |a: f64, alpha: f64, d: f64| Joint {
             joint_type: JointType::Revolute,
             a,
@@ -545,7 +549,7 @@ mod tests {
                     let mut alone = NearSolution::UNSOLVED;
                     ik.solve_near_frame(target, &previous, &mut alone).unwrap();
                     let mut from_lanes = NearSolution::UNSOLVED;
-                    if lanes.accept(&ik, lane, &previous, &mut from_lanes) {
+                    if lanes.accept(lane, &previous, &mut from_lanes) {
                         accepted += 1;
                         far_accepted += usize::from(far && lane == 0);
                         let case = (path, block, lane);
