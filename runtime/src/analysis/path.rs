@@ -359,6 +359,9 @@ pub struct LineSampler<'a> {
     /// the previous sample's singularity measures (`None` before the first:
     /// `start` only picks the branch)
     previous_measures: Option<SingularityMeasures>,
+    /// where each block's lane solve writes (some 3 KB, every field
+    /// rewritten by each solve: kept rather than cleared per block)
+    lanes: LaneSolutions,
 }
 
 impl<'a> LineSampler<'a> {
@@ -369,6 +372,7 @@ impl<'a> LineSampler<'a> {
             line,
             previous: *start,
             previous_measures: None,
+            lanes: LaneSolutions::UNSOLVED,
         }
     }
 }
@@ -397,8 +401,9 @@ impl PathSampler<6> for LineSampler<'_> {
         let targets = poses.each_ref().map(tool_target);
         let sampler = self.sampler;
         let ik = sampler.ik;
-        let mut lanes = LaneSolutions::UNSOLVED;
-        ik.solve_in_lanes(&targets, measures.branch(), &mut lanes);
+        let lanes = &mut self.lanes;
+        ik.solve_in_lanes(&targets, measures.branch(), lanes);
+        let lanes = &*lanes;
 
         // The samples whose joints the lanes give, in order, up to the first
         // that needs a solve of its own or fails a singularity check: their

@@ -83,7 +83,7 @@ fn unpack_joints<const N: usize>(lanes: &[F64x4], rows: &mut [[f64; N]; 4], firs
 
 impl SphericalWristIk {
     /// `targets` (tool poses in the world) solved on `branch` in lanes,
-    /// into `out` (in place: it holds four solutions' frames, some 2.7 KB).
+    /// into `out` (in place, every field written: some 3 KB, four solutions' frames).
     pub(crate) fn solve_in_lanes(
         &self,
         targets: &[Transform<f64>; 4],
