@@ -151,14 +151,17 @@ impl<'d, D> PathAnalysis<'d, D> {
                 core::array::from_fn(|k| self.sample_time(duration, first + k));
             path.sample_block(times.get(..count).unwrap_or(&times), &mut block);
             // Empty slots (past the end, after a failure) compute a zero
-            // state whose torque is dropped.
-            let state = |k: usize, of: fn(&JointSample<N>) -> SVector<f64, N>| match block.get(k) {
-                Some(Some(Ok((sample, _)))) => of(sample),
-                _ => SVector::zeros(),
-            };
-            let q: [SVector<f64, N>; LANES] = core::array::from_fn(|k| state(k, |s| s.q));
-            let qd: [SVector<f64, N>; LANES] = core::array::from_fn(|k| state(k, |s| s.qd));
-            let qdd: [SVector<f64, N>; LANES] = core::array::from_fn(|k| state(k, |s| s.qdd));
+            // state whose torque is dropped. (A loop: `array::from_fn` over
+            // the slots was a tenth of the analysis in a profile.)
+            let mut q = [SVector::<f64, N>::zeros(); LANES];
+            let mut qd = q;
+            let mut qdd = q;
+            let states = q.iter_mut().zip(&mut qd).zip(&mut qdd);
+            for (slot, ((q, qd), qdd)) in block.iter().zip(states) {
+                if let Some(Ok((sample, _))) = slot {
+                    (*q, *qd, *qdd) = (sample.q, sample.qd, sample.qdd);
+                }
+            }
             let mut robot = [SVector::<f64, N>::zeros(); LANES];
             Batch::<F64x4>::inverse_dynamics_of_equal_lengths(
                 self.dynamics,
