@@ -385,8 +385,11 @@ impl PathSampler<6> for LineSampler<'_> {
     /// Up to four samples with their inverse kinematics in `F64x4` lanes,
     /// on the previous sample's branch (`kinematics/inverse/lanes.rs`):
     /// each lane that is provably [`SphericalWristIk::solve_near`]'s
-    /// solution is taken, any other sample is solved alone. The same
-    /// samples as one [`PathSampler::sample`] each, bit for bit.
+    /// solution is taken, any other sample is solved alone. The samples
+    /// taken in order from the first, up to one solved alone or failing a
+    /// singularity check, get their joint rates and Jacobian in lanes too,
+    /// from the lanes' frames. The same samples as one
+    /// [`PathSampler::sample`] each, bit for bit.
     fn sample_block(&mut self, times: &[f64], out: &mut [Option<Sampled<6>>]) {
         const LANES: usize = 4;
         // Before the first sample there is no branch to continue; one
@@ -412,8 +415,8 @@ impl PathSampler<6> for LineSampler<'_> {
         let (mut previous, mut before) = (self.previous, measures);
         let mut taken = 0;
         let mut failed = None;
-        for ((t, c), slot) in times.iter().zip(&poses).zip(&mut joints) {
-            let Some(q) = lanes.accepted(taken, &previous).filter(|_| t.is_finite()) else {
+        for (lane, ((t, c), slot)) in times.iter().zip(&poses).zip(&mut joints).enumerate() {
+            let Some(q) = lanes.accepted(lane, &previous).filter(|_| t.is_finite()) else {
                 break;
             };
             match sampler.checked(*t, c, &q, Some(&before)) {

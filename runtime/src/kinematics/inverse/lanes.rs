@@ -15,7 +15,9 @@
 //! Otherwise (a tie, another branch nearer, a lane where the solver would
 //! take a joint from the previous sample: joint 1 free, joint 2 free, the
 //! wrist singular, the wrist centre inside the shoulder offset, or out of
-//! reach) the caller solves that sample alone, as before.
+//! reach) the caller solves that sample alone, as before. The lanes' frames
+//! stay in lanes ([`LaneSolutions::bodies`], [`LaneSolutions::tool`]), for
+//! the joint rates of the samples taken (`kinematics::rates::ToolRates`).
 
 use super::{square, unwrap_to, verified, Branch, NearSolution, SphericalWristIk};
 use crate::all_finite;
