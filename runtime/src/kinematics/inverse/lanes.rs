@@ -158,22 +158,23 @@ impl LaneSolutions {
         if !all_finite(previous.as_slice()) {
             return None;
         }
-        // The partial sums of the pruned search, in its order.
+        // The partial sums of the pruned search, in its order, of the
+        // joints unwrapped next to the previous sample's (the solution).
         let p = previous;
-        let term = |i: usize, q: f64| square(unwrap_to(q, p[i]) - p[i]);
-        let [q1, q2, q3, q4, q5, q6] = *q;
-        let d1 = term(0, q1);
-        let d3 = d1 + term(1, q2) + term(2, q3);
-        let d5 = d3 + term(3, q4) + term(4, q5);
-        let distance = d5 + term(5, q6);
+        let unwrapped = SVector::<f64, 6>::from(*q).zip_map(previous, unwrap_to);
+        let step = |i: usize, x: f64| square(x - p[i]);
+        let term = |i: usize, q: f64| step(i, unwrap_to(q, p[i]));
+        let [u1, u2, u3, u4, u5, u6] = unwrapped.into();
+        let d1 = step(0, u1);
+        let d3 = d1 + step(1, u2) + step(2, u3);
+        let d5 = d3 + step(3, u4) + step(4, u5);
+        let distance = d5 + step(5, u6);
         let [q1_other, q2_other, q3_other, q4_other, q5_other] = *others;
         let other_shoulder = term(0, q1_other);
         let other_elbow = d1 + term(1, q2_other) + term(2, q3_other);
         let other_wrist = d3 + term(3, q4_other) + term(4, q5_other);
-        if !(distance < other_shoulder && distance < other_elbow && distance < other_wrist) {
-            return None;
-        }
-        Some(SVector::<f64, 6>::from(*q).zip_map(previous, unwrap_to))
+        let nearest = distance < other_shoulder && distance < other_elbow && distance < other_wrist;
+        nearest.then_some(unwrapped)
     }
 
     /// [`LaneSolutions::accepted`] with the lane's frames and wrist centre,
