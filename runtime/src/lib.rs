@@ -29,11 +29,17 @@ pub mod trajectory;
 pub use robodyn_macros::robot_dynamics;
 
 /// No NaN and no infinity among `values`. `x * 0` is ±0 for a finite `x`
-/// and NaN otherwise, so one sum decides, without a branch per value; pass
-/// slices (`as_slice().iter()`), not nalgebra's matrix iterators, where it
-/// runs per sample.
-pub(crate) fn all_finite<'a>(values: impl IntoIterator<Item = &'a f64>) -> bool {
-    values.into_iter().fold(0.0, |zero, x| zero + x * 0.0) == 0.0
+/// and NaN otherwise, so one sum decides, without a branch per value: a
+/// `bool` on `f64`, a mask per lane on [`F64x4`](robodyn_core::lanes::F64x4)
+/// (the joint rates of four samples at once). Pass slices
+/// (`as_slice().iter()`), not nalgebra's matrix iterators, where it runs
+/// per sample.
+#[inline(always)]
+pub(crate) fn all_finite<'a, S: kinematics::inverse::IkNumber + 'a>(
+    values: impl IntoIterator<Item = &'a S>,
+) -> S::Mask {
+    let zero = S::zero();
+    values.into_iter().fold(zero, |sum, &x| sum + x * zero).le(zero)
 }
 
 /// What generated code needs from the runtime. Not a public API: its contents

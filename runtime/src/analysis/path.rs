@@ -226,7 +226,7 @@ impl<'a> CartesianSampler<'a> {
         let bodies = self.ik.kinematics().bodies();
         let rates =
             ToolRates::of(bodies, &frames.bodies, &frames.tool, &solution.wrist_centre, &xd, &xdd);
-        let sampled = sampled(t, c, solution.q, &rates, frames.tool.translation);
+        let sampled = sampled(t, c, solution.q, &rates, frames.tool.translation, (xd, xdd));
         if sampled.is_ok() {
             *measures = Some(now);
         }
@@ -273,13 +273,15 @@ fn twists(c: &CartesianSample) -> (Vector6<f64>, Vector6<f64>) {
 /// The sample of joints `q` at `t` with their rates, the tool where the
 /// joints put it (`position`: the commanded pose to within the inverse
 /// kinematics' check) and the rest of the tool's motion as the line
-/// commands it; an error where the rates have no solution.
+/// commands it (`(twist, acceleration)`: [`twists`] of `c`); an error where
+/// the rates have no solution.
 fn sampled(
     t: f64,
     c: &CartesianSample,
     q: SVector<f64, 6>,
     rates: &ToolRates<f64>,
     position: Vector3<f64>,
+    (twist, acceleration): (Vector6<f64>, Vector6<f64>),
 ) -> Sampled<6> {
     if !rates.solved {
         return Err(failure(
@@ -288,7 +290,6 @@ fn sampled(
             IkError::SingularJacobian { smallest_singular_value: 0.0, condition: f64::INFINITY },
         ));
     }
-    let (twist, acceleration) = twists(c);
     // One expression, built where the caller receives it (a named
     // `ToolState` first was one more copy of it per sample).
     Ok((
@@ -441,11 +442,13 @@ impl PathSampler<6> for LineSampler<'_> {
             )
             .lanes();
             let positions = lanes.tool.translation.map(|x| x.to_array());
-            let lane_samples = times.iter().zip(&poses).zip(joints.iter().zip(&rates));
-            for (lane, ((t, c), ((q, now), rates))) in lane_samples.take(taken).enumerate() {
+            let lane_samples = times.iter().zip(&poses).zip(&commanded);
+            let lane_results = joints.iter().zip(&rates);
+            let each = lane_samples.zip(lane_results).take(taken).enumerate();
+            for (lane, (((t, c), twists), ((q, now), rates))) in each {
                 let position = positions.map(|x| x.get(lane).copied().unwrap_or(0.0));
                 let Some(slot) = out.get_mut(lane) else { return };
-                if slot.insert(sampled(*t, c, *q, rates, position)).is_err() {
+                if slot.insert(sampled(*t, c, *q, rates, position, *twists)).is_err() {
                     return;
                 }
                 (self.previous, self.previous_measures) = (*q, Some(*now));

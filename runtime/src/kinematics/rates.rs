@@ -133,7 +133,7 @@ impl<S: IkNumber> WristSplit<S> {
         let wrist = Matrix3::from_columns(&[z4, z5, z6]);
         let arm_inverse = inverse_3x3(&arm);
         let wrist_inverse = inverse_3x3(&wrist);
-        let invertible = finite(arm_inverse.iter().chain(wrist_inverse.iter()));
+        let invertible = all_finite(arm_inverse.iter().chain(wrist_inverse.iter()));
         let split = WristSplit {
             arm_inverse,
             arm_axes: Matrix3::from_columns(&[z1, z2, z3]),
@@ -150,7 +150,7 @@ impl<S: IkNumber> WristSplit<S> {
         let arm = self.arm_inverse * (linear - angular.cross(&self.r));
         let wrist = self.wrist_inverse * (angular - self.arm_axes * arm);
         let x = SVector::<S, 6>::new(arm.x, arm.y, arm.z, wrist.x, wrist.y, wrist.z);
-        let finite = finite(x.iter());
+        let finite = all_finite(x.iter());
         (x, finite)
     }
 }
@@ -221,13 +221,6 @@ impl ToolRates<F64x4> {
         }
         lanes
     }
-}
-
-/// Whether every value is finite, per lane (as [`all_finite`]: `0 + x 0`
-/// stays 0 only for finite `x`).
-fn finite<'a, S: IkNumber + 'a>(values: impl IntoIterator<Item = &'a S>) -> S::Mask {
-    let zero = S::zero();
-    values.into_iter().fold(zero, |sum, &x| sum + x * zero).le(zero)
 }
 
 /// `m^-1` by cofactors over the determinant, nalgebra's `try_inverse` for
