@@ -439,23 +439,20 @@ impl SphericalWristIk {
         tool: &mut Transform<T>,
     ) -> (T, T) {
         let [.., b4, b5, b6] = &self.kin.bodies;
-        let [step1, step2, step3] = arm.steps;
         let [(c4, s4), (c5, s5)] = wrist.trig;
         let (s6, c6) = wrist.theta6.sincos();
-        let steps = [
-            step1,
-            step2,
-            step3,
-            Step::revolute(b4, s4, c4),
-            Step::revolute(b5, s5, c5),
-            Step::revolute(b6, s6, c6),
-        ];
-        let mut current = Transform::constant(&self.kin.base);
-        for (frame, step) in bodies.iter_mut().zip(&steps) {
-            current = current.then_step(step);
-            *frame = current;
+        let wrist_steps =
+            [Step::revolute(b4, s4, c4), Step::revolute(b5, s5, c5), Step::revolute(b6, s6, c6)];
+        // Each frame built where it is kept, from the one before: on lanes a
+        // frame is 384 bytes, and a running frame copied into its slot was a
+        // `memcpy` call per body (callgrind).
+        let base = Transform::constant(&self.kin.base);
+        let mut parent = &base;
+        for (frame, step) in bodies.iter_mut().zip(arm.steps.iter().chain(&wrist_steps)) {
+            *frame = parent.then_step(step);
+            parent = frame;
         }
-        *tool = current.then(&Transform::constant(&self.kin.tool));
+        *tool = parent.then(&Transform::constant(&self.kin.tool));
         // `norm` and `amax` as nalgebra computes them on `f64`: the sum of
         // squares in order, the largest `|entry|` (NaN entries skipped).
         let d = tool.translation - target.translation;
