@@ -380,7 +380,7 @@ macro_rules! lanes {
 lanes! {
     /// Four `f64` states in one value.
     F64x4(wide::f64x4), f64, 4, crate::trig::short_path,
-    crate::trig::slow_lanes_n
+    crate::trig::slow_lanes_4
 }
 
 impl F64x4 {

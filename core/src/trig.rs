@@ -120,9 +120,9 @@ pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
 /// writes `sin` and `cos` and returns `slow`; they are [`sin_cos`]'s
 /// results in every lane when `slow` is 0. When it is not, some lane needs
 /// the slow path: its results are not to be used, and every other lane's
-/// are [`sin_cos`]'s ([`slow_lanes_n`] mends the first kind and keeps the
+/// are [`sin_cos`]'s ([`slow_lanes_4`] mends the first kind and keeps the
 /// second). SIMD lanes ([`crate::lanes`]) run the same on each angle's
-/// vector ([`short_path`]), then [`slow_lanes_n`] on the angles that
+/// vector ([`short_path`]), then [`slow_lanes_4`] on the angles that
 /// reported a slow lane.
 #[inline(always)]
 pub fn short_path_n<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut [f64; N]) -> u64 {
@@ -137,7 +137,7 @@ pub fn short_path_n<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut 
 
 /// [`short_path_n`] of one number or of a SIMD vector of them: `(sin, cos,
 /// slow)`, `slow` (a mask for lanes) set where the angle needs the slow
-/// path (its `sin` and `cos` are not to be used: [`slow_lanes_n`] mends
+/// path (its `sin` and `cos` are not to be used: [`slow_lanes_4`] mends
 /// them).
 #[inline(always)]
 pub fn short_path<T: TrigOps<Scalar = f64>>(x: T) -> (T, T, T::Mask) {
@@ -146,18 +146,29 @@ pub fn short_path<T: TrigOps<Scalar = f64>>(x: T) -> (T, T, T::Mask) {
     (sin, cos, slow)
 }
 
-/// After [`short_path_n`] reported a slow lane: the slow path for the lanes
-/// that need it, the others kept. SIMD lanes ([`crate::lanes`]) call it for
-/// the angles that have such a lane: a joint held at a multiple of pi/2 (at
-/// pi, say) needs it on every pass, and recomputing only its own lane, not
-/// every lane of every angle, keeps that pass about as fast as any other.
-/// ([`sin_cos_n`], on one state's angles, calls [`sin_cos`] for each
-/// instead: the same results, and the single-state code stays as it was.)
-#[inline(always)]
-pub fn slow_lanes_n<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut [f64; N]) {
+/// After [`short_path_n`] reported a slow lane among four: the slow path
+/// for the lanes that need it, the others kept. [`F64x4`](crate::lanes::F64x4)
+/// calls it for the angles that have such a lane: a joint held at a
+/// multiple of pi/2 (at pi, say) needs it on every pass. The exact
+/// reduction of [`sin_cos_slow`] runs on the whole vector at once, then
+/// each lane keeps its own path's result; a lane beyond that reduction's
+/// range (or infinite, or NaN) takes `libm::sincos` alone, as
+/// [`sin_cos_slow`] does. ([`sin_cos_n`], on one state's angles, calls
+/// [`sin_cos`] for each instead: the same results, and the single-state
+/// code stays as it was.)
+#[inline(never)]
+pub fn slow_lanes_4(x: &[f64; 4], sin: &mut [f64; 4], cos: &mut [f64; 4]) {
+    type Lanes = wide::f64x4;
+    let angles = Lanes::new(*x);
+    let (hi, lo, quadrant) = exact_reduction(angles);
+    let (slow_sin, slow_cos) = finish(hi, lo, quadrant);
+    let slow = short_reduction(angles).3;
+    *sin = TrigOps::select(slow, slow_sin, Lanes::new(*sin)).to_array();
+    *cos = TrigOps::select(slow, slow_cos, Lanes::new(*cos)).to_array();
     for ((&x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
-        if short_reduction(x).3 {
-            (*s, *c) = sin_cos_slow(x);
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !(x.abs() <= INLINE_BOUND) {
+            (*s, *c) = libm::sincos(x);
         }
     }
 }
@@ -194,22 +205,31 @@ fn sin_cos_slow(x: f64) -> (f64, f64) {
     if !(x.abs() <= INLINE_BOUND) {
         return libm::sincos(x);
     }
+    let (hi, lo, quadrant) = exact_reduction(x);
+    finish(hi, lo, quadrant)
+}
+
+/// `x = k pi/2 + hi + lo` for `|x| <= 2^19 pi/2`, `k mod 4` in the low bits
+/// of `quadrant`: all three of fdlibm's rounds, their errors kept.
+#[inline(always)]
+fn exact_reduction<T: TrigOps<Scalar = f64>>(x: T) -> (T, T, T::Bits) {
     let (k, quadrant) = nearest_quadrant(x);
+    let c = T::splat;
     // r = x - k pi/2 = x - k (PIO2_1 + PIO2_2 + PIO2_3 + PIO2_3T) as hi + lo.
     // Every `k * PIO2_i` is exact; `x - k PIO2_1` is exact too. The next two
     // subtractions keep their exact rounding errors (Fast2Sum), which join the
     // tail: fdlibm's rounds two and three, both always, errors kept.
-    let t = x - k * PIO2_1;
-    let w = k * PIO2_2;
+    let t = x - k * c(PIO2_1);
+    let w = k * c(PIO2_2);
     let r2 = t - w;
     let e2 = (t - r2) - w;
-    let w = k * PIO2_3;
+    let w = k * c(PIO2_3);
     let r3 = r2 - w;
     let e3 = (r2 - r3) - w;
-    let tail = k * PIO2_3T - (e3 + e2);
+    let tail = k * c(PIO2_3T) - (e3 + e2);
     let hi = r3 - tail;
     let lo = (r3 - hi) - tail;
-    finish(hi, lo, quadrant)
+    (hi, lo, quadrant)
 }
 
 /// `(sin x, cos x)` from `x = k pi/2 + hi + lo`, `quadrant = k mod 4` in

@@ -153,3 +153,50 @@ fn sin_cos_n_of_several_angles_is_the_scalar_sin_cos_in_every_lane() {
         }
     }
 }
+
+/// The slow path on whole vectors: lanes of every kind side by side (fast
+/// angles; within 2^-12 of a multiple of pi/2, where the short reduction
+/// could lose the last bit; beyond ±1024 pi/2, up to the exact
+/// reduction's ±2^19 pi/2; beyond that; infinities and NaN), several slow
+/// lanes in one vector: every lane is the scalar `sin_cos`, bit for bit.
+#[test]
+fn slow_lanes_of_every_kind_side_by_side_are_the_scalar_sin_cos() {
+    use core::f64::consts::FRAC_PI_2;
+    let mut rng = Rng::new(80);
+    let mut kinds = [0usize; 5];
+    for _ in 0..100_000 {
+        let x: [f64; 4] = core::array::from_fn(|_| {
+            let kind = (rng.next_u64() % 5) as usize;
+            kinds[kind] += 1;
+            let sign = if rng.next_u64().is_multiple_of(2) { 1.0 } else { -1.0 };
+            match kind {
+                0 => rng.uniform(-7.0, 7.0),
+                // k pi/2 for k up to 4,000 (both sides of 1024), moved by
+                // 0 to 2^-12 (and by 0 to 40 ulps, where every bit counts).
+                1 => {
+                    let k = (rng.next_u64() % 4_000) as f64;
+                    let near = sign * k * FRAC_PI_2;
+                    if rng.next_u64().is_multiple_of(2) {
+                        near + rng.uniform(-1.0, 1.0) / 4096.0
+                    } else {
+                        let ulps = (rng.next_u64() % 81).wrapping_sub(40);
+                        f64::from_bits(near.to_bits().wrapping_add(ulps))
+                    }
+                }
+                2 => sign * rng.uniform(1024.0, 524_288.0) * FRAC_PI_2,
+                3 => sign * 10f64.powf(rng.uniform(5.8, 300.0)),
+                _ => [f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 0.0, -0.0]
+                    [(rng.next_u64() % 5) as usize],
+            }
+        });
+        let (sin, cos) = F64x4::from_array(x).sin_cos();
+        for (lane, &x) in x.iter().enumerate() {
+            let (s, c) = Scalar::sin_cos(x);
+            assert!(
+                same_f64(sin.to_array()[lane], s) && same_f64(cos.to_array()[lane], c),
+                "lane {lane} of {x:?}"
+            );
+        }
+    }
+    assert!(kinds.iter().all(|&n| n > 70_000), "{kinds:?}");
+}
