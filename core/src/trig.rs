@@ -150,10 +150,10 @@ pub fn short_path<T: TrigOps<Scalar = f64>>(x: T) -> (T, T, T::Mask) {
 /// for the lanes that need it, the others kept. [`F64x4`](crate::lanes::F64x4)
 /// calls it for the angles that have such a lane: a joint held at a
 /// multiple of pi/2 (at pi, say) needs it on every pass. The exact
-/// reduction of [`sin_cos_slow`] runs on the whole vector at once, then
+/// reduction of `sin_cos_slow` runs on the whole vector at once, then
 /// each lane keeps its own path's result; a lane beyond that reduction's
 /// range (or infinite, or NaN) takes `libm::sincos` alone, as
-/// [`sin_cos_slow`] does. ([`sin_cos_n`], on one state's angles, calls
+/// `sin_cos_slow` does. ([`sin_cos_n`], on one state's angles, calls
 /// [`sin_cos`] for each instead: the same results, and the single-state
 /// code stays as it was.)
 #[inline(never)]
