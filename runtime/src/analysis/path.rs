@@ -281,24 +281,41 @@ fn sampled(
     q: SVector<f64, 6>,
     rates: &ToolRates<f64>,
     position: Vector3<f64>,
-    (twist, acceleration): (Vector6<f64>, Vector6<f64>),
+    twists: (Vector6<f64>, Vector6<f64>),
 ) -> Sampled<6> {
+    let mut slot = None;
+    write_sampled(&mut slot, t, c, q, rates, position, twists);
+    // (`write_sampled` always writes the slot.)
+    slot.unwrap_or_else(|| Err(failure(t, c, IkError::NonFinite)))
+}
+
+/// [`sampled`] written into `slot`, where the caller keeps it (built
+/// elsewhere and moved in, it was one more copy of some 700 bytes); whether
+/// it is a sample, not an error.
+#[inline(always)]
+fn write_sampled(
+    slot: &mut Option<Sampled<6>>,
+    t: f64,
+    c: &CartesianSample,
+    q: SVector<f64, 6>,
+    rates: &ToolRates<f64>,
+    position: Vector3<f64>,
+    (twist, acceleration): (Vector6<f64>, Vector6<f64>),
+) -> bool {
     if !rates.solved {
-        return Err(failure(
-            t,
-            c,
-            IkError::SingularJacobian { smallest_singular_value: 0.0, condition: f64::INFINITY },
-        ));
+        let singular =
+            IkError::SingularJacobian { smallest_singular_value: 0.0, condition: f64::INFINITY };
+        *slot = Some(Err(failure(t, c, singular)));
+        return false;
     }
-    // One expression, built where the caller receives it (a named
-    // `ToolState` first was one more copy of it per sample).
-    Ok((
+    *slot = Some(Ok((
         JointSample { t, q, qd: rates.qd, qdd: rates.qdd },
         ToolState {
             jacobian: rates.jacobian,
             motion: ToolMotion { position, rotation: c.rotation, twist, acceleration },
         },
-    ))
+    )));
+    true
 }
 
 /// The tool frame a line's sample asks the inverse kinematics for.
@@ -448,7 +465,7 @@ impl PathSampler<6> for LineSampler<'_> {
             for (lane, (((t, c), twists), ((q, now), rates))) in each {
                 let position = positions.map(|x| x.get(lane).copied().unwrap_or(0.0));
                 let Some(slot) = out.get_mut(lane) else { return };
-                if slot.insert(sampled(*t, c, *q, rates, position, *twists)).is_err() {
+                if !write_sampled(slot, *t, c, *q, rates, position, *twists) {
                     return;
                 }
                 (self.previous, self.previous_measures) = (*q, Some(*now));
