@@ -14,13 +14,17 @@
 //! - `analysis/default`: `PathAnalysis::run` on a `LineSampler` with the
 //!   three loads of Table 2 (unloaded, 5 kg + 5 N·m, 10 kg + 10 N·m), the
 //!   loop `robodyn analyze` runs;
+//! - `analysis/line_sampler`: the `LineSampler` alone, four samples a call
+//!   as the analysis asks for them (inverse kinematics in `F64x4` lanes,
+//!   joint rates, Jacobian): what the analysis spends on the path, without
+//!   the dynamics, the loads and the statistics;
 //! - `analysis/sampling`: the `CartesianSampler` alone (inverse kinematics,
 //!   joint rates, Jacobian), no dynamics;
 //! - `analysis/solve_near`: `SphericalWristIk::solve_near` alone, on the
 //!   path's poses.
 
 use criterion::Criterion;
-use robodyn::analysis::{CartesianSampler, LineSampler, Load, LoadCase, PathAnalysis};
+use robodyn::analysis::{CartesianSampler, LineSampler, Load, LoadCase, PathAnalysis, PathSampler};
 use robodyn::kinematics::{Kinematics, SphericalWristIk};
 use robodyn::nalgebra::{Isometry3, Rotation3, SVector, Vector3};
 use robodyn::trajectory::{CartesianLine, Profile};
@@ -105,6 +109,24 @@ fn main() {
                 previous = sample.q;
             }
             previous
+        })
+    });
+
+    group.bench_function("line_sampler", |b| {
+        b.iter(|| {
+            let mut path = LineSampler::new(black_box(&s.line), &s.ik, black_box(&s.start));
+            let mut last = 0.0;
+            for chunk in times.chunks(4) {
+                let mut block = [None; 4];
+                path.sample_block(chunk, &mut block);
+                for slot in block.iter().take(chunk.len()) {
+                    let (sample, tool) =
+                        slot.as_ref().expect("sampled").as_ref().expect("reachable");
+                    black_box(tool);
+                    last = sample.q[0];
+                }
+            }
+            last
         })
     });
 

@@ -169,6 +169,39 @@ fn equal_orientations_turn_by_exactly_zero() {
     }
 }
 
+/// A line that does not turn keeps `R_i Rodrigues(k, 0)` from its
+/// construction instead of computing it per sample: every sample's rotation
+/// must be, bit for bit, what the formula `R(t) = R_i Rodrigues(k, alpha
+/// s/L)` gives at any fraction of the line (including the zeros' signs,
+/// which decide `atan2` in the inverse kinematics of a tool held at pi).
+#[test]
+fn a_line_that_does_not_turn_holds_the_formulas_rotation_bit_for_bit() {
+    let bits = |r: &Rotation3<f64>| r.matrix().map(f64::to_bits);
+    let mut rng = Rng::new(43);
+    let spec = ProfileSpec::Quintic { duration: 2.0 };
+    let down = Rotation3::from_euler_angles(PI, 0.0, 0.0);
+    let quarter = Rotation3::from_euler_angles(0.0, -PI / 2.0, PI);
+    let mut held = vec![down, quarter, Rotation3::identity()];
+    held.extend((0..200).map(|_| rng.rotation()));
+    for r in held {
+        let p = rng.vector::<3>(1.0);
+        let line = CartesianLine::new(p, r, p + rng.vector::<3>(1.0), r, spec).unwrap();
+        assert_eq!(line.angle(), 0.0);
+        let times = [0.0, 1e-9, 0.3, 1.0, 1.7, 2.0, -1.0, 5.0, f64::NAN, f64::INFINITY];
+        for (k, t) in times.into_iter().enumerate() {
+            let fraction = [0.0, -0.0, 0.25, 1.0][k % 4];
+            let formula = r * robodyn::trajectory::rodrigues(&line.axis(), line.angle() * fraction);
+            let sample = line.sample(t);
+            assert_eq!(bits(&sample.rotation), bits(&formula), "{r} at t = {t}");
+            assert_eq!(sample.angular_velocity, Vector3::zeros());
+        }
+    }
+    // And one that turns still turns.
+    let turning = CartesianLine::new(Vector3::zeros(), down, Vector3::x(), quarter, spec).unwrap();
+    assert!(rot_diff(&turning.sample(1.0).rotation, &down) > 0.1);
+    assert!(rot_diff(&turning.sample(2.0).rotation, &quarter) < 1e-12);
+}
+
 #[test]
 fn the_scenario_line() {
     // [500, -500, 500] mm to [500, 500, 500] mm in 7.29 s, 0.27 m/s peak, tool down

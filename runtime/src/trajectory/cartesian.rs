@@ -69,6 +69,11 @@ pub struct CartesianLine {
     geometry: Geometry,
     /// `R_i k`
     axis_world: Unit<Vector3<f64>>,
+    /// `R(t)` of a line that does not turn (`alpha = 0`): `R_i Rodrigues(k,
+    /// 0)` once, the bits every sample would compute (Rodrigues of a zero
+    /// angle, either sign, is exactly `I`), not a sine and a 3 x 3 product
+    /// per sample
+    held_rotation: Option<Rotation3<f64>>,
     profile: Profile,
 }
 
@@ -158,7 +163,10 @@ impl CartesianLine {
             position,
             velocity,
             acceleration,
-            rotation: g.start_rotation * rodrigues(&g.axis, g.angle * progress.fraction),
+            rotation: match self.held_rotation {
+                Some(held) => held,
+                None => g.start_rotation * rodrigues(&g.axis, g.angle * progress.fraction),
+            },
             angular_velocity: self.axis_world.as_ref() * (g.angle * progress.rate),
             angular_acceleration: self.axis_world.as_ref() * (g.angle * progress.rate_dot),
         }
@@ -282,6 +290,8 @@ impl Geometry {
             return Err(TrajectoryError::Overflow);
         }
         let axis_world = Unit::new_normalize(self.start_rotation * self.axis.into_inner());
-        Ok(CartesianLine { geometry: self, axis_world, profile })
+        let held_rotation =
+            (self.angle == 0.0).then(|| self.start_rotation * rodrigues(&self.axis, 0.0));
+        Ok(CartesianLine { geometry: self, axis_world, held_rotation, profile })
     }
 }
