@@ -4,7 +4,9 @@
 mod support;
 
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
-use robodyn::trajectory::{skew, CartesianLine, Endpoint, Profile, ProfileSpec, TrajectoryError};
+use robodyn::trajectory::{
+    rodrigues, skew, CartesianLine, Endpoint, Profile, ProfileSpec, TrajectoryError,
+};
 use robodyn_testkit::Rng;
 use std::f64::consts::PI;
 use support::{max_abs, orthonormality_error};
@@ -190,7 +192,7 @@ fn a_line_that_does_not_turn_holds_the_formulas_rotation_bit_for_bit() {
         let times = [0.0, 1e-9, 0.3, 1.0, 1.7, 2.0, -1.0, 5.0, f64::NAN, f64::INFINITY];
         for (k, t) in times.into_iter().enumerate() {
             let fraction = [0.0, -0.0, 0.25, 1.0][k % 4];
-            let formula = r * robodyn::trajectory::rodrigues(&line.axis(), line.angle() * fraction);
+            let formula = r * rodrigues(&line.axis(), line.angle() * fraction);
             let sample = line.sample(t);
             assert_eq!(bits(&sample.rotation), bits(&formula), "{r} at t = {t}");
             assert_eq!(sample.angular_velocity, Vector3::zeros());
