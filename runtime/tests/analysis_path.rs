@@ -7,11 +7,13 @@ mod support;
 use core::f64::consts::PI;
 use robodyn::analysis::*;
 use robodyn::kinematics::{IkError, Singularity, SingularityMeasures, SphericalWristIk};
-use robodyn::model::{Convention, JointLimits, Pose};
-use robodyn::nalgebra::{Rotation3, SVector, Vector3};
+use robodyn::lanes::F64x4;
+use robodyn::model::{Convention, Inertia, JointLimits, Link, Pose};
+use robodyn::nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3, Vector6};
 use robodyn::trajectory::{CartesianLine, JointQuintic, ProfileSpec};
 use robodyn::Dynamics;
-use robodyn_testkit::{assert_close, elbow_down_start};
+use robodyn::Real;
+use robodyn_testkit::{assert_close, elbow_down_start, Rng};
 use support::analysis::*;
 use support::*;
 
@@ -524,6 +526,7 @@ fn a_line_sampled_in_blocks_is_the_line_sampled_one_at_a_time() {
     let paths =
         [(&s.line, &s.ik, s.start, 2001), (&singular_line, &singular_ik, singular_start, 201)];
     let mut blocks_of_lanes = 0;
+    let mut lane_samples = 0;
     for (line, ik, start, samples) in paths {
         let times: Vec<f64> =
             (0..samples).map(|k| line.duration() * k as f64 / (samples - 1) as f64).collect();
@@ -542,6 +545,43 @@ fn a_line_sampled_in_blocks_is_the_line_sampled_one_at_a_time() {
             let mut out: [Option<Sampled<6>>; 5] = [None; 5];
             blocks.sample_block(block, &mut out);
             let written: Vec<Sampled<6>> = out.iter().map_while(|slot| *slot).collect();
+            // The tool states in lanes are each lane's sample's, bit for bit.
+            if let Some(lanes) = blocks.tool_lanes() {
+                lane_samples += lanes.samples;
+                assert!(lanes.samples <= block.len(), "block at {first}");
+                let mut jacobians = [SMatrix::<f64, 6, 6>::zeros(); 4];
+                let mut rotations = [Matrix3::<f64>::zeros(); 4];
+                let mut twists = [Vector6::<f64>::zeros(); 4];
+                let mut accelerations = twists;
+                F64x4::unpack(&lanes.jacobian, &mut jacobians);
+                F64x4::unpack(&lanes.rotation, &mut rotations);
+                F64x4::unpack(&lanes.twist, &mut twists);
+                F64x4::unpack(&lanes.acceleration, &mut accelerations);
+                for lane in 0..lanes.samples {
+                    let Ok((_, tool)) = &written[lane] else {
+                        panic!("block at {first}, lane {lane}: a sample in lanes failed")
+                    };
+                    let bits = |m: &[f64]| m.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                    let m = &tool.motion;
+                    let case = format!("block at {first}, lane {lane}");
+                    assert_eq!(
+                        bits(jacobians[lane].as_slice()),
+                        bits(tool.jacobian.as_slice()),
+                        "{case}"
+                    );
+                    assert_eq!(
+                        bits(rotations[lane].as_slice()),
+                        bits(m.rotation.matrix().as_slice()),
+                        "{case}"
+                    );
+                    assert_eq!(bits(twists[lane].as_slice()), bits(m.twist.as_slice()), "{case}");
+                    assert_eq!(
+                        bits(accelerations[lane].as_slice()),
+                        bits(m.acceleration.as_slice()),
+                        "{case}"
+                    );
+                }
+            }
             let stop = written.iter().position(Result::is_err);
             let expected_count = stop.map_or(block.len(), |k| k + 1);
             assert_eq!(written.len(), expected_count, "block at {first}");
@@ -559,6 +599,65 @@ fn a_line_sampled_in_blocks_is_the_line_sampled_one_at_a_time() {
         assert_eq!(failed_at.is_some(), samples == 201, "only the singular path fails");
     }
     assert!(blocks_of_lanes > 400, "{blocks_of_lanes} blocks in lanes");
+    assert!(lane_samples > 1_000, "{lane_samples} samples' tool states in lanes");
+}
+
+#[test]
+fn every_kind_of_load_along_a_line_gets_each_samples_single_call_torques() {
+    // Along the paper's path the sampler hands the analysis its samples'
+    // tool states in lanes, and the first eight loads get their torques in
+    // lanes (`load_torques_in_lanes`): every sample's torque under every
+    // load must be `joint_torques_at` of that sample alone, bit for bit.
+    // Loads of every kind: none, point masses, a payload off the tool point
+    // with a full inertia, external forces and moments in every axis, ten
+    // in all (the last two past the lanes' eight).
+    let s = scenario();
+    let mut rng = Rng::new(0x10ad);
+    let mut loads: Vec<Load> = vec![Load::NONE, Load::point_mass(5.0)];
+    loads.push(Load::point_mass(10.0).with_tool_moment(Vector3::new(0.0, 0.0, 10.0)));
+    for k in 0..7 {
+        let payload = Link {
+            mass: rng.uniform(0.5, 8.0),
+            com: [rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(0.0, 0.2)],
+            inertia: Inertia {
+                xx: rng.uniform(0.01, 0.05),
+                yy: rng.uniform(0.01, 0.05),
+                zz: rng.uniform(0.01, 0.05),
+                xy: rng.uniform(-0.002, 0.002),
+                xz: rng.uniform(-0.002, 0.002),
+                yz: rng.uniform(-0.002, 0.002),
+            },
+        };
+        let load = if k == 3 { Load::NONE } else { Load::payload(payload) };
+        loads.push(
+            load.with_tool_force(rng.vector::<3>(20.0)).with_tool_moment(rng.vector::<3>(5.0)),
+        );
+    }
+    assert_eq!(loads.len(), 10);
+    let mut cases: Vec<LoadCase<6>> = loads.iter().map(|load| LoadCase::new(*load)).collect();
+    let analysis = PathAnalysis::new(&s.arm.dynamics, s.arm.gravity_world);
+    let mut line = LineSampler::new(&s.line, &s.ik, &s.start);
+    let mut seen = 0;
+    analysis
+        .run(&mut line, &mut cases, |point| {
+            let sample = point.sample;
+            for (i, case) in point.cases.iter().enumerate() {
+                let alone = joint_torques_at(
+                    &s.arm.dynamics,
+                    point.tool,
+                    &case.load,
+                    &s.arm.gravity_world,
+                    &sample.q,
+                    &sample.qd,
+                    &sample.qdd,
+                );
+                let bits = |v: &SVector<f64, 6>| v.map(f64::to_bits);
+                assert_eq!(bits(&case.torque), bits(&alone), "sample {}, load {i}", point.index);
+            }
+            seen += 1;
+        })
+        .unwrap();
+    assert_eq!(seen, 2001);
 }
 
 #[test]

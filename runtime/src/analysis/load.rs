@@ -50,9 +50,10 @@
 //! ([`load_torques`]).
 
 use crate::kinematics::ToolKinematics;
-use nalgebra::{Rotation3, SMatrix, SVector, Vector3, Vector6};
+use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3, Vector6};
+use robodyn_core::lanes::F64x4;
 use robodyn_core::model::{Inertia, Link};
-use robodyn_core::Dynamics;
+use robodyn_core::{Dynamics, Scalar};
 
 /// A load at the tool: a rigidly attached payload and an external wrench.
 /// See the [module documentation](self) for the sign convention.
@@ -139,25 +140,41 @@ impl Load {
     /// payload's `-[F; N + r x F]` plus the external wrench rotated to the
     /// world (module documentation).
     pub fn wrench_on_robot(&self, tool: &ToolMotion, gravity_world: &Vector3<f64>) -> Vector6<f64> {
-        let rotation = tool.rotation.matrix();
-        let mut force = rotation * self.tool_force;
-        let mut moment = rotation * self.tool_moment;
+        self.wrench_of(tool.rotation.matrix(), &tool.twist, &tool.acceleration, gravity_world)
+    }
+
+    /// [`Load::wrench_on_robot`] of a tool with rotation `rotation`, twist
+    /// and acceleration as in [`ToolMotion`], on one `f64` or one sample a
+    /// lane: written once, so each lane's wrench is the `f64` one bit for
+    /// bit.
+    #[inline(always)]
+    fn wrench_of<S: Scalar>(
+        &self,
+        rotation: &Matrix3<S>,
+        twist: &Vector6<S>,
+        acceleration: &Vector6<S>,
+        gravity_world: &Vector3<f64>,
+    ) -> Vector6<S> {
+        let k = S::constant;
+        let mut force = rotation * self.tool_force.map(k);
+        let mut moment = rotation * self.tool_moment.map(k);
         let p = &self.payload;
         let has_inertia = {
             let i = &p.inertia;
             [i.xx, i.yy, i.zz, i.xy, i.xz, i.yz].iter().any(|x| *x != 0.0)
         };
         if p.mass != 0.0 || has_inertia {
-            let omega = tool.angular_velocity();
-            let omega_dot = tool.angular_acceleration();
-            let r = rotation * Vector3::new(p.com[0], p.com[1], p.com[2]);
-            let a_c =
-                tool.linear_acceleration() + omega_dot.cross(&r) + omega.cross(&omega.cross(&r));
-            let f = (a_c - gravity_world) * p.mass;
+            let omega = twist.fixed_rows::<3>(3).into_owned();
+            let omega_dot = acceleration.fixed_rows::<3>(3).into_owned();
+            let r = rotation * Vector3::new(k(p.com[0]), k(p.com[1]), k(p.com[2]));
+            let a_c = acceleration.fixed_rows::<3>(0).into_owned()
+                + omega_dot.cross(&r)
+                + omega.cross(&omega.cross(&r));
+            let f = (a_c - gravity_world.map(k)) * k(p.mass);
             force -= f;
             if has_inertia {
                 // In tool axes: I_c (R^T wd) + (R^T w) x (I_c R^T w), then back to the world.
-                let inertia = p.inertia.matrix();
+                let inertia = p.inertia.matrix().map(k);
                 let w_t = rotation.tr_mul(&omega);
                 let wd_t = rotation.tr_mul(&omega_dot);
                 let n_c = rotation * (inertia * wd_t + w_t.cross(&(inertia * w_t)));
@@ -257,6 +274,49 @@ pub fn load_torques<const N: usize>(
     gravity_world: &Vector3<f64>,
 ) -> SVector<f64, N> {
     -(tool.jacobian.tr_mul(&load.wrench_on_robot(&tool.motion, gravity_world)))
+}
+
+/// The tool states of up to four samples in [`F64x4`] lanes, one sample a
+/// lane, as a sampler that solves in lanes has them
+/// ([`super::PathSampler::tool_lanes`]): what the loads need, so that their
+/// torques are computed four samples at a time ([`load_torques_in_lanes`]).
+#[derive(Clone, Copy, Debug)]
+pub struct ToolLanes<const N: usize> {
+    /// [`ToolState::jacobian`] of each lane's sample
+    pub jacobian: SMatrix<F64x4, 6, N>,
+    /// the tool's rotation in the world ([`ToolMotion::rotation`])
+    pub rotation: Matrix3<F64x4>,
+    /// [`ToolMotion::twist`]
+    pub twist: Vector6<F64x4>,
+    /// [`ToolMotion::acceleration`]
+    pub acceleration: Vector6<F64x4>,
+    /// how many lanes, from the first, hold a sample
+    pub samples: usize,
+}
+
+impl<const N: usize> ToolLanes<N> {
+    /// No samples (every entry zero).
+    pub fn empty() -> Self {
+        ToolLanes {
+            jacobian: SMatrix::zeros(),
+            rotation: Matrix3::zeros(),
+            twist: Vector6::zeros(),
+            acceleration: Vector6::zeros(),
+            samples: 0,
+        }
+    }
+}
+
+/// [`load_torques`] of the samples in `tool`'s lanes, one sample's torques
+/// a lane, each bit for bit what `load_torques` gives for that sample's
+/// [`ToolState`] (the same operations, in lanes).
+pub fn load_torques_in_lanes<const N: usize>(
+    tool: &ToolLanes<N>,
+    load: &Load,
+    gravity_world: &Vector3<f64>,
+) -> SVector<F64x4, N> {
+    let wrench = load.wrench_of(&tool.rotation, &tool.twist, &tool.acceleration, gravity_world);
+    -(tool.jacobian.tr_mul(&wrench))
 }
 
 /// The joint torques for the robot carrying `load`:

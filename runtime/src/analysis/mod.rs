@@ -8,6 +8,7 @@
 //! joint_torques(dyn, kin, load, g, q, qd, qdd) = tau_robot - J^T w_load
 //! ToolState::new(kin, q, qd, qdd)             J, tool pose, twist, acceleration
 //! load_torques(tool, load, g)                 -J^T w_load, per load, no dynamics
+//! load_torques_in_lanes(lanes, load, g)      the same for four samples at once (ToolLanes)
 //! sample_cartesian(line, ik, t, previous_q)   IK + qd = J^-1 xd, qdd = J^-1 (xdd - Jd qd)
 //! CartesianSampler::new(ik).sample(..)        the same, with the ToolState, for many samples
 //! sample_joint(trajectory, t)
@@ -50,7 +51,10 @@ mod path;
 mod run;
 pub mod stats;
 
-pub use load::{joint_torques, joint_torques_at, load_torques, Load, ToolMotion, ToolState};
+pub use load::{
+    joint_torques, joint_torques_at, load_torques, load_torques_in_lanes, Load, ToolLanes,
+    ToolMotion, ToolState,
+};
 pub use path::{
     rpy, sample_cartesian, sample_cartesian_with_tool, sample_joint, CartesianSampler,
     JointPathSampler, JointSample, LineSampler, PathError, PathFailure, PathSampler, Sampled,

@@ -3,7 +3,7 @@
 //! ([`LineSampler`]), direct evaluation for a joint-space trajectory
 //! ([`JointPathSampler`]), each with the tool's kinematics for the loads.
 
-use super::load::{ToolMotion, ToolState};
+use super::load::{ToolLanes, ToolMotion, ToolState};
 use crate::kinematics::inverse::{LaneSolutions, NearSolution};
 use crate::kinematics::{
     IkError, SingularityMeasures, SphericalWristIk, ToolKinematics, ToolRates,
@@ -342,6 +342,16 @@ pub trait PathSampler<const N: usize> {
     fn sample_block(&mut self, times: &[f64], out: &mut [Option<Sampled<N>>]) {
         sample_each(self, times, out);
     }
+
+    /// The tool states, in lanes, of the first samples that the latest
+    /// [`PathSampler::sample_block`] wrote, if the sampler computed them
+    /// in lanes (as [`LineSampler`] does): the analysis then computes the
+    /// loads' torques of those samples in lanes as well. Each lane must be
+    /// its sample's [`ToolState`], bit for bit. `None` (the default): the
+    /// loads take one sample at a time.
+    fn tool_lanes(&self) -> Option<&ToolLanes<N>> {
+        None
+    }
 }
 
 /// [`PathSampler::sample_block`] by one [`PathSampler::sample`] a time.
@@ -380,6 +390,8 @@ pub struct LineSampler<'a> {
     /// where each block's lane solve writes (some 3 KB, every field
     /// rewritten by each solve: kept rather than cleared per block)
     lanes: LaneSolutions,
+    /// the tool states of the block's samples solved in lanes
+    tool_lanes: ToolLanes<6>,
 }
 
 impl<'a> LineSampler<'a> {
@@ -391,6 +403,7 @@ impl<'a> LineSampler<'a> {
             previous: *start,
             previous_measures: None,
             lanes: LaneSolutions::UNSOLVED,
+            tool_lanes: ToolLanes::empty(),
         }
     }
 }
@@ -410,6 +423,7 @@ impl PathSampler<6> for LineSampler<'_> {
     /// [`PathSampler::sample`] each, bit for bit.
     fn sample_block(&mut self, times: &[f64], out: &mut [Option<Sampled<6>>]) {
         const LANES: usize = 4;
+        self.tool_lanes.samples = 0;
         // Before the first sample there is no branch to continue; one
         // sample, or more than a pass, go one at a time.
         let (Some(measures), Some(last), 2..=LANES) =
@@ -449,15 +463,27 @@ impl PathSampler<6> for LineSampler<'_> {
         }
         if taken > 0 {
             let commanded = poses.each_ref().map(twists);
-            let rates = ToolRates::of(
+            let twist = F64x4::pack(&commanded.map(|(xd, _)| xd));
+            let acceleration = F64x4::pack(&commanded.map(|(_, xdd)| xdd));
+            let in_lanes = ToolRates::of(
                 ik.kinematics().bodies(),
                 &lanes.bodies,
                 &lanes.tool,
                 &lanes.wrist_centre,
-                &F64x4::pack(&commanded.map(|(xd, _)| xd)),
-                &F64x4::pack(&commanded.map(|(_, xdd)| xdd)),
-            )
-            .lanes();
+                &twist,
+                &acceleration,
+            );
+            // The loads' view of these samples, in lanes: the Jacobian, and
+            // the rotation, twist and acceleration the line commands (as in
+            // each sample's `ToolState`).
+            self.tool_lanes = ToolLanes {
+                jacobian: in_lanes.jacobian,
+                rotation: lanes.target_rotation,
+                twist,
+                acceleration,
+                samples: 0,
+            };
+            let rates = in_lanes.lanes();
             let positions = lanes.tool.translation.map(|x| x.to_array());
             let lane_samples = times.iter().zip(&poses).zip(&commanded);
             let lane_results = joints.iter().zip(&rates);
@@ -469,6 +495,7 @@ impl PathSampler<6> for LineSampler<'_> {
                     return;
                 }
                 (self.previous, self.previous_measures) = (*q, Some(*now));
+                self.tool_lanes.samples = lane + 1;
             }
         }
         if let Some(e) = failed {
@@ -502,6 +529,10 @@ impl PathSampler<6> for LineSampler<'_> {
                 Err(_) => break,
             }
         }
+    }
+
+    fn tool_lanes(&self) -> Option<&ToolLanes<6>> {
+        Some(&self.tool_lanes).filter(|lanes| lanes.samples > 0)
     }
 
     fn sample(&mut self, t: f64) -> Sampled<6> {

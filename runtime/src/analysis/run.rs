@@ -1,10 +1,11 @@
 //! The analysis loop: sample a path at evenly spaced times, the robot's
 //! dynamics of four samples per pass ([`crate::batch`] on
 //! [`F64x4`](robodyn_core::lanes::F64x4), bit-identical to one call each), each load's torques (`tau_robot - J^T w_load`,
-//! [`super::load`]) and [`PathStatistics`] per load, with an observer that
-//! sees every sample (for a recorder, a progress bar).
+//! [`super::load`]; four samples at once too where the sampler has them in
+//! lanes, [`PathSampler::tool_lanes`]) and [`PathStatistics`] per load, with
+//! an observer that sees every sample (for a recorder, a progress bar).
 
-use super::load::{load_torques, Load, ToolState};
+use super::load::{load_torques, load_torques_in_lanes, Load, ToolState};
 use super::path::{rpy, JointSample, PathError, PathFailure, PathSampler, Sampled};
 use super::stats::PathStatistics;
 use crate::batch::Batch;
@@ -15,6 +16,12 @@ use robodyn_core::{Dynamics, Real};
 
 /// 2,001 samples, as the seed paper's scenario.
 const DEFAULT_SAMPLES: usize = 2001;
+
+/// How many loads of a run get their torques in lanes when the sampler has
+/// its samples' tool states in lanes ([`PathSampler::tool_lanes`]); the rest
+/// take one sample at a time. (Their torques stay on the stack: four
+/// samples' each.)
+const MAX_LOADS_IN_LANES: usize = 8;
 
 /// One load of an analysis and what it gave so far.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -170,6 +177,20 @@ impl<'d, D> PathAnalysis<'d, D> {
                 &qdd,
                 &mut robot,
             );
+            // The loads' torques of the samples the sampler solved in lanes,
+            // in lanes too (the first `MAX_LOADS_IN_LANES` loads), each lane
+            // bit for bit `load_torques` of its sample.
+            let mut in_lanes = [[SVector::<f64, N>::zeros(); LANES]; MAX_LOADS_IN_LANES];
+            let tool_lanes = path.tool_lanes();
+            let lane_samples = tool_lanes.map_or(0, |lanes| lanes.samples.min(LANES));
+            if let Some(lanes) = tool_lanes {
+                for (torques, case) in in_lanes.iter_mut().zip(cases.iter()) {
+                    if !case.load.is_none() {
+                        let packed = load_torques_in_lanes(lanes, &case.load, &self.gravity_world);
+                        F64x4::unpack(&packed, torques);
+                    }
+                }
+            }
             let samples = block.iter().map_while(|slot| slot.as_ref()?.as_ref().ok());
             for (k, ((sample, tool), robot)) in samples.zip(&robot).enumerate() {
                 let index = first + k;
@@ -177,7 +198,11 @@ impl<'d, D> PathAnalysis<'d, D> {
                 for (load, case) in cases.iter_mut().enumerate() {
                     case.torque = *robot;
                     if !case.load.is_none() {
-                        case.torque += load_torques(tool, &case.load, &self.gravity_world);
+                        let from_lanes = in_lanes.get(load).and_then(|torques| torques.get(k));
+                        case.torque += match from_lanes {
+                            Some(torque) if k < lane_samples => *torque,
+                            _ => load_torques(tool, &case.load, &self.gravity_world),
+                        };
                     }
                     // The joint state is finite (the sampler checked it), so
                     // only the torque can be rejected.

@@ -39,6 +39,8 @@ pub(crate) struct LaneSolutions {
     pub(crate) tool: Transform<F64x4>,
     /// the solutions' wrist centres (world frame)
     pub(crate) wrist_centre: Vector3<F64x4>,
+    /// the target poses' rotations (world frame)
+    pub(crate) target_rotation: Matrix3<F64x4>,
     /// per lane: verified, and solved without the previous sample
     usable: [bool; 4],
 }
@@ -58,6 +60,7 @@ impl LaneSolutions {
             bodies: [frame; 6],
             tool: frame,
             wrist_centre: origin,
+            target_rotation: frame.rotation,
             usable: [false; 4],
         }
     };
@@ -119,6 +122,7 @@ impl SphericalWristIk {
         let (position, rotation) =
             self.check_of(&arm, &wrist, &target, &mut out.bodies, &mut out.tool);
         out.wrist_centre = self.wrist_centre_in(&out.bodies);
+        out.target_rotation = target.rotation;
         let unusable = setup.inside_offset
             | setup.on_axis_1
             | elbows.out_of_reach
