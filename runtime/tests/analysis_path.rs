@@ -553,10 +553,10 @@ fn a_line_sampled_in_blocks_is_the_line_sampled_one_at_a_time() {
                 let mut rotations = [Matrix3::<f64>::zeros(); 4];
                 let mut twists = [Vector6::<f64>::zeros(); 4];
                 let mut accelerations = twists;
-                F64x4::unpack(&lanes.jacobian, &mut jacobians);
-                F64x4::unpack(&lanes.rotation, &mut rotations);
-                F64x4::unpack(&lanes.twist, &mut twists);
-                F64x4::unpack(&lanes.acceleration, &mut accelerations);
+                F64x4::unpack(lanes.jacobian, &mut jacobians);
+                F64x4::unpack(lanes.rotation, &mut rotations);
+                F64x4::unpack(lanes.twist, &mut twists);
+                F64x4::unpack(lanes.acceleration, &mut accelerations);
                 for lane in 0..lanes.samples {
                     let Ok((_, tool)) = &written[lane] else {
                         panic!("block at {first}, lane {lane}: a sample in lanes failed")

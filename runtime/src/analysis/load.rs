@@ -278,44 +278,32 @@ pub fn load_torques<const N: usize>(
 
 /// The tool states of up to four samples in [`F64x4`] lanes, one sample a
 /// lane, as a sampler that solves in lanes has them
-/// ([`super::PathSampler::tool_lanes`]): what the loads need, so that their
-/// torques are computed four samples at a time ([`load_torques_in_lanes`]).
+/// ([`super::PathSampler::tool_lanes`], a view into the sampler): what the
+/// loads need, so that their torques are computed four samples at a time
+/// ([`load_torques_in_lanes`]).
 #[derive(Clone, Copy, Debug)]
-pub struct ToolLanes<const N: usize> {
+pub struct ToolLanes<'a, const N: usize> {
     /// [`ToolState::jacobian`] of each lane's sample
-    pub jacobian: SMatrix<F64x4, 6, N>,
+    pub jacobian: &'a SMatrix<F64x4, 6, N>,
     /// the tool's rotation in the world ([`ToolMotion::rotation`])
-    pub rotation: Matrix3<F64x4>,
+    pub rotation: &'a Matrix3<F64x4>,
     /// [`ToolMotion::twist`]
-    pub twist: Vector6<F64x4>,
+    pub twist: &'a Vector6<F64x4>,
     /// [`ToolMotion::acceleration`]
-    pub acceleration: Vector6<F64x4>,
+    pub acceleration: &'a Vector6<F64x4>,
     /// how many lanes, from the first, hold a sample
     pub samples: usize,
-}
-
-impl<const N: usize> ToolLanes<N> {
-    /// No samples (every entry zero).
-    pub fn empty() -> Self {
-        ToolLanes {
-            jacobian: SMatrix::zeros(),
-            rotation: Matrix3::zeros(),
-            twist: Vector6::zeros(),
-            acceleration: Vector6::zeros(),
-            samples: 0,
-        }
-    }
 }
 
 /// [`load_torques`] of the samples in `tool`'s lanes, one sample's torques
 /// a lane, each bit for bit what `load_torques` gives for that sample's
 /// [`ToolState`] (the same operations, in lanes).
 pub fn load_torques_in_lanes<const N: usize>(
-    tool: &ToolLanes<N>,
+    tool: &ToolLanes<'_, N>,
     load: &Load,
     gravity_world: &Vector3<f64>,
 ) -> SVector<F64x4, N> {
-    let wrench = load.wrench_of(&tool.rotation, &tool.twist, &tool.acceleration, gravity_world);
+    let wrench = load.wrench_of(tool.rotation, tool.twist, tool.acceleration, gravity_world);
     -(tool.jacobian.tr_mul(&wrench))
 }
 

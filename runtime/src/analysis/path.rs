@@ -349,7 +349,7 @@ pub trait PathSampler<const N: usize> {
     /// loads' torques of those samples in lanes as well. Each lane must be
     /// its sample's [`ToolState`], bit for bit. `None` (the default): the
     /// loads take one sample at a time.
-    fn tool_lanes(&self) -> Option<&ToolLanes<N>> {
+    fn tool_lanes(&self) -> Option<ToolLanes<'_, N>> {
         None
     }
 }
@@ -390,8 +390,13 @@ pub struct LineSampler<'a> {
     /// where each block's lane solve writes (some 3 KB, every field
     /// rewritten by each solve: kept rather than cleared per block)
     lanes: LaneSolutions,
-    /// the tool states of the block's samples solved in lanes
-    tool_lanes: ToolLanes<6>,
+    /// the joint rates and Jacobian of the latest block solved in lanes,
+    /// and the twists and accelerations the line commands there: with
+    /// `lanes`, the loads' view of those samples ([`PathSampler::tool_lanes`])
+    rates: ToolRates<F64x4>,
+    commanded: (Vector6<F64x4>, Vector6<F64x4>),
+    /// how many samples of the latest block those lanes hold
+    lane_samples: usize,
 }
 
 impl<'a> LineSampler<'a> {
@@ -403,7 +408,9 @@ impl<'a> LineSampler<'a> {
             previous: *start,
             previous_measures: None,
             lanes: LaneSolutions::UNSOLVED,
-            tool_lanes: ToolLanes::empty(),
+            rates: ToolRates::UNSOLVED,
+            commanded: (Vector6::zeros(), Vector6::zeros()),
+            lane_samples: 0,
         }
     }
 }
@@ -423,7 +430,7 @@ impl PathSampler<6> for LineSampler<'_> {
     /// [`PathSampler::sample`] each, bit for bit.
     fn sample_block(&mut self, times: &[f64], out: &mut [Option<Sampled<6>>]) {
         const LANES: usize = 4;
-        self.tool_lanes.samples = 0;
+        self.lane_samples = 0;
         // Before the first sample there is no branch to continue; one
         // sample, or more than a pass, go one at a time.
         let (Some(measures), Some(last), 2..=LANES) =
@@ -463,27 +470,21 @@ impl PathSampler<6> for LineSampler<'_> {
         }
         if taken > 0 {
             let commanded = poses.each_ref().map(twists);
-            let twist = F64x4::pack(&commanded.map(|(xd, _)| xd));
-            let acceleration = F64x4::pack(&commanded.map(|(_, xdd)| xdd));
-            let in_lanes = ToolRates::of(
+            // Kept in the sampler, with the rates, for the loads' view of
+            // these samples (`tool_lanes`).
+            self.commanded = (
+                F64x4::pack(&commanded.map(|(xd, _)| xd)),
+                F64x4::pack(&commanded.map(|(_, xdd)| xdd)),
+            );
+            self.rates = ToolRates::of(
                 ik.kinematics().bodies(),
                 &lanes.bodies,
                 &lanes.tool,
                 &lanes.wrist_centre,
-                &twist,
-                &acceleration,
+                &self.commanded.0,
+                &self.commanded.1,
             );
-            // The loads' view of these samples, in lanes: the Jacobian, and
-            // the rotation, twist and acceleration the line commands (as in
-            // each sample's `ToolState`).
-            self.tool_lanes = ToolLanes {
-                jacobian: in_lanes.jacobian,
-                rotation: lanes.target_rotation,
-                twist,
-                acceleration,
-                samples: 0,
-            };
-            let rates = in_lanes.lanes();
+            let rates = self.rates.lanes();
             let positions = lanes.tool.translation.map(|x| x.to_array());
             let lane_samples = times.iter().zip(&poses).zip(&commanded);
             let lane_results = joints.iter().zip(&rates);
@@ -495,7 +496,7 @@ impl PathSampler<6> for LineSampler<'_> {
                     return;
                 }
                 (self.previous, self.previous_measures) = (*q, Some(*now));
-                self.tool_lanes.samples = lane + 1;
+                self.lane_samples = lane + 1;
             }
         }
         if let Some(e) = failed {
@@ -531,8 +532,17 @@ impl PathSampler<6> for LineSampler<'_> {
         }
     }
 
-    fn tool_lanes(&self) -> Option<&ToolLanes<6>> {
-        Some(&self.tool_lanes).filter(|lanes| lanes.samples > 0)
+    /// The samples of the latest block whose joint rates came from lanes:
+    /// the lanes' Jacobian, and the rotation, twist and acceleration the
+    /// line commands (as in each sample's `ToolState`).
+    fn tool_lanes(&self) -> Option<ToolLanes<'_, 6>> {
+        (self.lane_samples > 0).then_some(ToolLanes {
+            jacobian: &self.rates.jacobian,
+            rotation: &self.lanes.target_rotation,
+            twist: &self.commanded.0,
+            acceleration: &self.commanded.1,
+            samples: self.lane_samples,
+        })
     }
 
     fn sample(&mut self, t: f64) -> Sampled<6> {

@@ -186,7 +186,7 @@ impl<'d, D> PathAnalysis<'d, D> {
             if let Some(lanes) = tool_lanes {
                 for (torques, case) in in_lanes.iter_mut().zip(cases.iter()) {
                     if !case.load.is_none() {
-                        let packed = load_torques_in_lanes(lanes, &case.load, &self.gravity_world);
+                        let packed = load_torques_in_lanes(&lanes, &case.load, &self.gravity_world);
                         F64x4::unpack(&packed, torques);
                     }
                 }

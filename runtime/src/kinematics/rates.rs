@@ -200,6 +200,18 @@ impl<S: IkNumber> ToolRates<S> {
 }
 
 impl ToolRates<F64x4> {
+    /// Before any solve: zeros, no lane solved.
+    pub(crate) const UNSOLVED: Self = {
+        let zero = F64x4(wide::f64x4::new([0.0; 4]));
+        let rates = SVector::<F64x4, 6>::from_array_storage(nalgebra::ArrayStorage([[zero; 6]]));
+        ToolRates {
+            qd: rates,
+            qdd: rates,
+            jacobian: SMatrix::from_array_storage(nalgebra::ArrayStorage([[zero; 6]; 6])),
+            solved: wide::f64x4::new([0.0; 4]),
+        }
+    };
+
     /// Each lane's.
     pub(crate) fn lanes(&self) -> [ToolRates<f64>; 4] {
         let mut qd = [SVector::zeros(); 4];
