@@ -289,9 +289,14 @@ fn sampled(
     slot.unwrap_or_else(|| Err(failure(t, c, IkError::NonFinite)))
 }
 
-/// [`sampled`] written into `slot`, where the caller keeps it (built
-/// elsewhere and moved in, it was one more copy of some 700 bytes); whether
-/// it is a sample, not an error.
+/// [`sampled`] written into `slot`, where the caller keeps it; whether it
+/// is a sample, not an error.
+///
+/// Field by field, into the slot's own sample: a sample built elsewhere and
+/// moved in, or built whole in the slot, was one more `memcpy` of its 640
+/// bytes, from a temporary. The patterns name every field, so a field
+/// added to a sample's types fails to compile here rather than keeping
+/// [`EMPTY_SAMPLE`]'s zero.
 #[inline(always)]
 fn write_sampled(
     slot: &mut Option<Sampled<6>>,
@@ -308,15 +313,44 @@ fn write_sampled(
         *slot = Some(Err(failure(t, c, singular)));
         return false;
     }
-    *slot = Some(Ok((
-        JointSample { t, q, qd: rates.qd, qdd: rates.qdd },
-        ToolState {
-            jacobian: rates.jacobian,
-            motion: ToolMotion { position, rotation: c.rotation, twist, acceleration },
-        },
-    )));
+    if !matches!(slot, Some(Ok(_))) {
+        *slot = Some(Ok(EMPTY_SAMPLE));
+    }
+    if let Some(Ok((sample, tool))) = slot {
+        let JointSample { t: at, q: joints, qd, qdd } = sample;
+        let ToolState { jacobian, motion } = tool;
+        let ToolMotion {
+            position: at_position,
+            rotation,
+            twist: tool_twist,
+            acceleration: tool_acceleration,
+        } = motion;
+        (*at, *joints, *qd, *qdd) = (t, q, rates.qd, rates.qdd);
+        *jacobian = rates.jacobian;
+        (*at_position, *rotation) = (position, c.rotation);
+        (*tool_twist, *tool_acceleration) = (twist, acceleration);
+    }
     true
 }
+
+/// What [`write_sampled`] puts in an empty slot before it writes each field.
+const EMPTY_SAMPLE: (JointSample<6>, ToolState<6>) = {
+    const ZERO6: SVector<f64, 6> = SVector::from_array_storage(nalgebra::ArrayStorage([[0.0; 6]]));
+    const ZERO3: Vector3<f64> = Vector3::new(0.0, 0.0, 0.0);
+    let zero_rotation = nalgebra::Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    (
+        JointSample { t: 0.0, q: ZERO6, qd: ZERO6, qdd: ZERO6 },
+        ToolState {
+            jacobian: nalgebra::SMatrix::from_array_storage(nalgebra::ArrayStorage([[0.0; 6]; 6])),
+            motion: ToolMotion {
+                position: ZERO3,
+                rotation: Rotation3::from_matrix_unchecked(zero_rotation),
+                twist: ZERO6,
+                acceleration: ZERO6,
+            },
+        },
+    )
+};
 
 /// The tool frame a line's sample asks the inverse kinematics for.
 fn tool_target(c: &CartesianSample) -> Transform<f64> {
