@@ -10,7 +10,9 @@
 //! the same bits. What is not such a branch (a zero, an infinity or NaN, a
 //! subnormal, arguments of very different sizes, where `libm` returns early
 //! or rescales) is the slow path: the vector functions ([`atan2_f64x4`],
-//! [`hypot_f64x4`], [`sincos_f64x4`]) give those lanes `libm` itself.
+//! [`hypot_f64x4`], [`sincos_f64x4`]) give those lanes `libm` itself. The
+//! exception is `atan2` of a zero argument, a constant that the general
+//! path selects (an arm holds its joints at 0, pi/2 and pi).
 //!
 //! - `atan2`: fdlibm's `e_atan2.c` and `s_atan.c`. Reduce `t = |y/x|` to
 //!   one of five intervals by its size, a rational step onto
@@ -53,8 +55,9 @@ const AT: [u64; 11] = [
     0x3F90_AD3A_E322_DA11,
 ];
 
-/// `pi` (`0x400921FB54442D18`).
+/// `pi` (`0x400921FB54442D18`), and `pi / 2`.
 const PI: f64 = core::f64::consts::PI;
+const FRAC_PI_2: f64 = core::f64::consts::FRAC_PI_2;
 /// `pi - PI` (fdlibm's `pi_lo`).
 const PI_LO: u64 = 0x3CA1_A626_3314_5C07;
 
@@ -95,13 +98,31 @@ pub fn atan2_short_path<T: TrigOps<Scalar = f64>>(y: T, x: T) -> (T, T::Mask) {
     // atan2 = pi - atan|y/x| for x < 0 (in fdlibm's two parts), then the
     // sign of y: `(z - pi_lo) - pi` for both negative is this negated.
     let left = T::splat(PI) - (z - T::splat(f64::from_bits(PI_LO)));
-    let r = T::select(x.lt(T::splat(0.0)), left, z);
+    let general = T::select(x.lt(T::splat(0.0)), left, z);
+    // fdlibm's first early returns, a zero argument, on the general path
+    // too (an arm holds joints at 0, pi/2 and pi): `y = ±0` gives 0 where
+    // `x`'s sign bit is clear and pi where it is set, `x = ±0` (`y` not
+    // zero) pi/2; `y`'s sign either way. Not for a NaN, which fdlibm
+    // returns as `x + y` before them.
+    let smallest = T::splat(f64::from_bits(1));
+    let (y_zero, x_zero) = (ay.lt(smallest), ax.lt(smallest));
+    let nan = x.not_le(x) | y.not_le(y);
+    let x_sign = T::from_bits((x.to_bits() & T::splat_bits(SIGN)) | T::splat_bits(ONE));
+    let on_an_axis = T::select(
+        y_zero,
+        T::select(x_sign.lt(T::splat(0.0)), T::splat(PI), T::splat(0.0)),
+        T::splat(FRAC_PI_2),
+    );
+    let zero = (y_zero | x_zero) & !nan;
+    let r = T::select(zero, on_an_axis, general);
     let sign = y.to_bits() & T::splat_bits(SIGN);
-    (T::from_bits(r.to_bits() ^ sign), slow)
+    (T::from_bits(r.to_bits() ^ sign), slow & !zero)
 }
 
 /// The sign bit of an `f64`.
 const SIGN: u64 = 1 << 63;
+/// The bits of `1.0`.
+const ONE: u64 = 0x3FF0_0000_0000_0000;
 
 /// fdlibm's `atan(t)` for a normal `t` in `[2^-63, 2^63]`, its interval
 /// branches as selects (`s_atan.c`; `t` positive, so its sign step drops).
@@ -443,7 +464,7 @@ mod tests {
         let (_, slow) =
             atan2_short_path(wide::f64x4::new(ordinary), wide::f64x4::new([1.1, 0.2, -3.0, -0.5]));
         assert!(!slow.any());
-        for special in [0.0, -0.0, f64::NAN, f64::INFINITY, 5e-324, 1e300] {
+        for special in [f64::NAN, f64::INFINITY, 5e-324, 1e300] {
             for lane in 0..4 {
                 let mut y = ordinary;
                 y[lane] = special;
@@ -451,6 +472,56 @@ mod tests {
                 assert_eq!(slow.to_bitmask(), 1 << lane, "{special:e} in lane {lane}");
             }
         }
+    }
+
+    #[test]
+    fn a_zero_argument_takes_the_general_path_unless_the_other_is_nan() {
+        // fdlibm's early returns of a zero `y` (any `x`, zeros and
+        // infinities too) and of a zero `x`, as on the general path: libm's
+        // bits, signs of zeros included, in every lane; with a NaN, the
+        // slow path.
+        let others = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            2.5,
+            -3e-3,
+            5e-324,
+            -5e-324,
+            1e300,
+            -1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        let mut general = 0;
+        for zero in [0.0, -0.0] {
+            for other in others.into_iter().chain([f64::NAN]) {
+                for (y, x) in [(zero, other), (other, zero)] {
+                    let (got, slow) = atan2_short_path(y, x);
+                    let want = libm::atan2(y, x);
+                    assert_eq!(slow, other.is_nan(), "mask of ({y:e}, {x:e})");
+                    if !slow {
+                        general += 1;
+                        assert_eq!(got.to_bits(), want.to_bits(), "({y:e}, {x:e})");
+                    }
+                    for lane in 0..4 {
+                        let (mut ys, mut xs) = ([0.7, -1.2, 3.0, 0.01], [1.3, 0.4, -2.0, -0.6]);
+                        (ys[lane], xs[lane]) = (y, x);
+                        let lanes = F64x4::atan2(F64x4::from_array(ys), F64x4::from_array(xs));
+                        let got = lanes.to_array()[lane];
+                        let same =
+                            got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan());
+                        assert!(same, "({y:e}, {x:e}) in lane {lane}: {got:e}, libm {want:e}");
+                        let (_, slow) =
+                            atan2_short_path(wide::f64x4::new(ys), wide::f64x4::new(xs));
+                        let expected = if other.is_nan() { 1 << lane } else { 0 };
+                        assert_eq!(slow.to_bitmask(), expected, "({y:e}, {x:e}) in lane {lane}");
+                    }
+                }
+            }
+        }
+        assert_eq!(general, 2 * 2 * others.len());
     }
 
     #[test]
