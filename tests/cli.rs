@@ -402,7 +402,8 @@ fn eval_refuses_repeated_keys_and_results_that_are_not_finite() {
     assert_eq!(code, 1, "{out}");
     assert!(out.is_empty());
     assert!(
-        err.contains("huge.json: states[0]: ") && err.contains("is not a finite number"),
+        err.contains("huge.json: states[0]: ")
+            && err.contains("is not a finite number (the state's values, or the robot file's,"),
         "{err}"
     );
     // The file is named in the errors of a state too.
@@ -468,4 +469,24 @@ fn convert_refuses_a_urdf_it_could_not_read_back() {
     assert!(out.is_empty(), "{out}");
     assert!(err.contains("huge_a.yaml: cannot be converted to URDF: "), "{err}");
     assert!(err.contains("must be finite"), "{err}");
+}
+
+#[test]
+fn eval_refuses_joint_values_beyond_the_bound() {
+    let eval = |name: &str, states: &str| {
+        let path = temp_file(name, states);
+        robodyn(&["eval", "robots/planar2.yaml", "--states", path.to_str().expect("utf-8")])
+    };
+    // Angles where f64 no longer resolves a sine: refused as in a robot
+    // file, a scenario and `simulate --start`.
+    let (code, out, err) =
+        eval("far.json", r#"{"states": [{"q": [0, 1e308], "qd": [0, 0], "qdd": [0, 0]}]}"#);
+    assert_eq!(code, 1, "{out}");
+    assert!(out.is_empty(), "{out}");
+    assert!(err.contains("far.json: states[0].q[1] = 1e308 rad is beyond ±1000000 rad"), "{err}");
+    // At the bound, a state is read.
+    let (code, out, err) =
+        eval("near.json", r#"{"states": [{"q": [-1e6, 1e6], "qd": [0, 0], "qdd": [0, 0]}]}"#);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("\"tau\""), "{out}");
 }

@@ -479,3 +479,18 @@ fn a_massless_last_joint_is_named_when_the_simulation_stops() {
         "{e}"
     );
 }
+
+#[test]
+fn a_robot_with_more_joints_than_runs_take_is_named_with_its_file() {
+    let joint = "  - {a: 0.1, link: {mass: 1, com: [0.05, 0, 0]}}\n";
+    let robot = write(
+        &temp_dir("thirteen"),
+        "many.yaml",
+        &format!("name: many\njoints:\n{}", joint.repeat(13)),
+    );
+    let e = error_of_args(&["simulate", "--free", path_str(&robot), "--duration", "0.1"]);
+    assert_eq!(
+        e,
+        format!("error: {}: the robot `many` has 13 joints; runs take 1 to 12", robot.display())
+    );
+}

@@ -7,6 +7,7 @@ pub use urdf::convert_to_urdf;
 
 use robodyn::kinematics::{Kinematics, ToolKinematics};
 use robodyn::loader::urdf::UrdfOptions;
+use robodyn::loader::yaml::joint_value_error;
 use robodyn::nalgebra::{SMatrix, SVector};
 use robodyn::{DynamicNewtonEuler, Dynamics, JointType, NewtonEuler, Robot};
 use robodyn_codegen::stats::OpCounts;
@@ -166,6 +167,12 @@ pub fn eval(
     for (index, state) in states.iter().enumerate() {
         let in_file = |e: String| format!("{file}: {e}");
         let q = read_vector(state, "q", index, dof).map_err(in_file)?;
+        let beyond = q.iter().zip(&robot.joints).enumerate().find_map(|(j, (&value, joint))| {
+            joint_value_error(joint.joint_type, value).map(|why| (j, why))
+        });
+        if let Some((j, why)) = beyond {
+            return Err(in_file(format!("states[{index}].q[{j}] = {why}")));
+        }
         let qd = read_vector(state, "qd", index, dof).map_err(in_file)?;
         let qdd = read_vector(state, "qdd", index, dof).map_err(in_file)?;
         let applied_tau = match state.get("applied_tau") {
@@ -197,8 +204,8 @@ pub fn eval(
         // results overflow `f64` (velocities of 1e200, say).
         if let Some(field) = first_null(&result) {
             return Err(format!(
-                "{file}: states[{index}]: {field} is not a finite number (the state's values \
-                 are too large for f64)"
+                "{file}: states[{index}]: {field} is not a finite number (the state's values, \
+                 or the robot file's, are too large for f64)"
             ));
         }
         results.push(result);

@@ -436,7 +436,9 @@ pub fn free(args: FreeArgs<'_>) -> Result<String, String> {
             )
         }
         Failure::Simulation(other) => other.to_string(),
-        Failure::Message(m) | Failure::AtPath(m) | Failure::Output(m) => m,
+        // About the robot (its joint count, say): named with its file.
+        Failure::Message(m) | Failure::AtPath(m) => format!("{}: {m}", args.robot.display()),
+        Failure::Output(m) => m,
         Failure::Path(p) => p.to_string(),
     })?;
     drop(progress);
