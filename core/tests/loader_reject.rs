@@ -809,3 +809,23 @@ fn alias_bomb_is_rejected() {
     assert!(e.to_string().starts_with("bomb.yaml:"), "{e}");
     assert!(e.message().contains("(counting alias copies)"), "{e}");
 }
+
+#[test]
+fn masses_whose_sum_overflows_are_refused_where_it_runs_over() {
+    // Each mass is finite; the second joint's, or the payload's, makes the
+    // total infinite.
+    let two = "name: r\njoints:\n  - {link: {mass: 1e308}}\n  - {link: {mass: 1e308}}\n";
+    let e = reject(
+        two,
+        4,
+        5,
+        "joints[1].link.mass = 1e308 kg makes the robot's total mass overflow f64",
+    );
+    assert!(!e.to_string().contains("inf"), "{e}");
+    let payload = "name: r\njoints:\n  - {link: {mass: 1.5e308}}\npayload: {mass: 1e308}\n";
+    reject(payload, 4, 10, "payload.mass = 1e308 kg makes the robot's total mass overflow f64");
+    // Up to the largest finite sum, a robot.
+    let largest = format!("name: r\njoints:\n  - {{link: {{mass: {:e}}}}}\n", f64::MAX);
+    let robot = Robot::from_yaml_str(&largest, "arm.yaml").expect("finite total mass");
+    assert_eq!(robot.total_mass(), f64::MAX);
+}

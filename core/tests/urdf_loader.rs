@@ -464,3 +464,21 @@ fn an_inertial_needs_one_inertia_and_a_link_one_inertial() {
         "<inertial> has a second <mass>: it takes one",
     );
 }
+
+#[test]
+fn masses_whose_sum_overflows_are_refused_at_the_link_where_it_runs_over() {
+    // Each mass is finite; the upper arm's makes the total infinite.
+    let text = ARM
+        .replace(r#"<mass value="5"/>"#, r#"<mass value="1e308"/>"#)
+        .replace(r#"<mass value="2"/>"#, r#"<mass value="1e308"/>"#);
+    refused_at(
+        &text,
+        &none(),
+        r#"<link name="upper">"#,
+        0,
+        r#"the mass of link "upper" (1e308 kg) makes the robot's total mass overflow f64"#,
+    );
+    // One such mass alone is a robot.
+    let one = ARM.replace(r#"<mass value="5"/>"#, r#"<mass value="1e308"/>"#);
+    assert!(load(&one, &none()).is_ok());
+}
