@@ -466,6 +466,54 @@ fn an_inertial_needs_one_inertia_and_a_link_one_inertial() {
 }
 
 #[test]
+fn a_second_element_of_a_joint_is_refused_at_it() {
+    // Each would be dropped silently by a reader that takes the first.
+    for (first, second) in [
+        (r#"<parent link="flange"/>"#, r#"<parent link="tool0"/>"#),
+        (r#"<child link="fore"/>"#, r#"<child link="base"/>"#),
+        (r#"<origin xyz="0 0.05 0" rpy="0 0 0"/>"#, r#"<origin xyz="0 0 1"/>"#),
+        (r#"<axis xyz="1 0 0"/>"#, r#"<axis xyz="0 1 0"/>"#),
+        (
+            r#"<limit lower="0" upper="0.4" effort="0" velocity="0.5"/>"#,
+            r#"<limit lower="0" upper="0.1" effort="0" velocity="0.5"/>"#,
+        ),
+    ] {
+        let tag = &second[1..second.find(' ').expect("an attribute")];
+        let text = arm("").replacen(first, &format!("{first}{second}"), 1);
+        refused_at(
+            &text,
+            &none(),
+            second,
+            0,
+            &format!("<joint> has a second <{tag}>: it takes one"),
+        );
+    }
+    let text = arm("").replace(
+        r#"<dynamics damping="0.5" friction="1.25"/>"#,
+        r#"<dynamics damping="0.5" friction="1.25"/><dynamics damping="9"/>"#,
+    );
+    refused_at(
+        &text,
+        &none(),
+        r#"<dynamics damping="9"/>"#,
+        0,
+        "<joint> has a second <dynamics>: it takes one",
+    );
+    // The inertial origin of a link too.
+    let text = arm("").replace(
+        r#"<origin xyz="0.1 0 0.05" rpy="0 0 0"/>"#,
+        r#"<origin xyz="0.1 0 0.05" rpy="0 0 0"/><origin xyz="0 0 0"/>"#,
+    );
+    refused_at(
+        &text,
+        &none(),
+        r#"<origin xyz="0 0 0"/>"#,
+        0,
+        "<inertial> has a second <origin>: it takes one",
+    );
+}
+
+#[test]
 fn masses_whose_sum_overflows_are_refused_at_the_link_where_it_runs_over() {
     // Each mass is finite; the upper arm's makes the total infinite.
     let text = ARM

@@ -320,7 +320,7 @@ impl<'a> Reader<'a, '_> {
 
     /// An `<origin xyz rpy>` child (identity when absent), right angles snapped.
     fn origin(&self, node: Node<'a, 'a>) -> R<Pose> {
-        let Some(o) = Self::child(node, "origin") else { return Ok(Pose::IDENTITY) };
+        let Some(o) = self.only_child(node, "origin")? else { return Ok(Pose::IDENTITY) };
         let xyz = self.vector(o, "xyz", [0.0; 3])?;
         let rpy = self.vector(o, "rpy", [0.0; 3])?;
         if let Some(e) = rpy.iter().find_map(|angle| fixed_angle_error(*angle)) {
@@ -430,7 +430,7 @@ impl<'a> Reader<'a, '_> {
             }
         };
         let link_of = |tag: &str| -> R<usize> {
-            let n = Self::child(node, tag).ok_or_else(|| {
+            let n = self.only_child(node, tag)?.ok_or_else(|| {
                 self.err(node, format!("joint {} needs a <{tag} link=\"...\"/>", quote(name)))
             })?;
             let link = self.required(n, "link")?;
@@ -453,7 +453,7 @@ impl<'a> Reader<'a, '_> {
             ));
         }
         let origin = self.origin(node)?;
-        let axis = match (kind, Self::child(node, "axis")) {
+        let axis = match (kind, self.only_child(node, "axis")?) {
             (Kind::Fixed, _) => [1.0, 0.0, 0.0],
             (_, None) => [1.0, 0.0, 0.0],
             (_, Some(a)) => {
@@ -484,7 +484,7 @@ impl<'a> Reader<'a, '_> {
             }
         };
         let mut limits = JointLimits::default();
-        if let (false, Some(l)) = (kind == Kind::Fixed, Self::child(node, "limit")) {
+        if let (false, Some(l)) = (kind == Kind::Fixed, self.only_child(node, "limit")?) {
             let lower = self.number(l, "lower")?;
             let upper = self.number(l, "upper")?;
             if kind != Kind::Continuous && (lower.is_some() || upper.is_some()) {
@@ -521,7 +521,7 @@ impl<'a> Reader<'a, '_> {
             }
         }
         let mut friction = Friction::default();
-        if let (false, Some(d)) = (kind == Kind::Fixed, Self::child(node, "dynamics")) {
+        if let (false, Some(d)) = (kind == Kind::Fixed, self.only_child(node, "dynamics")?) {
             for (attr, slot) in
                 [("damping", &mut friction.viscous), ("friction", &mut friction.coulomb)]
             {
