@@ -490,3 +490,27 @@ fn eval_refuses_joint_values_beyond_the_bound() {
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("\"tau\""), "{out}");
 }
+
+#[test]
+fn a_robot_file_that_is_not_utf8_is_refused_at_the_byte() {
+    // `check`, `eval` and `generate` read a robot file as the loaders do:
+    // an invalid byte is an error at its line and column.
+    let path = temp_file("latin1.yaml", "");
+    std::fs::write(&path, b"name: r\njoints:\n  - {a: 0.1, link: {mass: 1}}\n# caf\xe9\n")
+        .expect("write");
+    let path = path.to_str().expect("utf-8");
+    let states = temp_file("rest.json", r#"{"states": [{"q": [0], "qd": [0], "qdd": [0]}]}"#);
+    for args in [
+        vec!["check", path],
+        vec!["generate", path],
+        vec!["eval", path, "--states", states.to_str().expect("utf-8")],
+    ] {
+        let (code, out, err) = robodyn(&args);
+        assert_eq!(code, 1, "{args:?}: {out}");
+        assert!(out.is_empty(), "{args:?}: {out}");
+        assert!(
+            err.contains(&format!("{path}:4:6: the file is not valid UTF-8")),
+            "{args:?}: {err}"
+        );
+    }
+}

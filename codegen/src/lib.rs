@@ -619,8 +619,8 @@ pub fn load_with(
     let format = RobotFormat::of(path).map_err(|e| {
         GenerateError::Load(LoadError::nowhere(name_for_errors, e.message().to_string()))
     })?;
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| GenerateError::Load(LoadError::io(name_for_errors, &e)))?;
+    // The loaders' own read: the size limit, and an invalid byte located.
+    let text = robodyn_core::loader::read_text_file(path, name_for_errors)?;
     match format {
         RobotFormat::Urdf => Ok(urdf::load(&text, name_for_errors, options)?.robot),
         RobotFormat::Yaml if *options != UrdfOptions::default() => {
