@@ -243,6 +243,19 @@ impl RobotFormat {
     }
 }
 
+/// The first of `masses` (each finite, with what names it) at which their
+/// running sum overflows `f64`, if one does: the robot's total mass, which
+/// every algorithm sums, must be finite. For both loaders.
+pub(crate) fn where_the_total_mass_overflows<T>(
+    masses: impl IntoIterator<Item = (f64, T)>,
+) -> Option<(f64, T)> {
+    let mut total = 0.0;
+    masses.into_iter().find(|(mass, _)| {
+        total += mass;
+        !f64::is_finite(total)
+    })
+}
+
 fn too_large(len: usize) -> String {
     format!("the file is too large: {len} bytes (at most {MAX_FILE_BYTES})")
 }

@@ -202,22 +202,18 @@ impl Reader<'_> {
             Some(n) => self.link(n, "payload")?,
             None => Link::default(),
         };
-        // Each mass is finite, but their sum can overflow, and every
-        // algorithm sums them: refused where the sum runs over.
         let masses =
             joints.iter().zip(items).enumerate().map(|(i, (joint, item))| {
-                (joint.link.mass, item, format!("joints[{i}].link.mass"))
+                (joint.link.mass, (item, format!("joints[{i}].link.mass")))
             });
-        let payload_node = f.get("payload").map(|n| (payload.mass, n, "payload.mass".to_owned()));
-        let mut total = 0.0;
-        for (mass, node, path) in masses.chain(payload_node) {
-            total += mass;
-            if !total.is_finite() {
-                return Err(self.err(
-                    node,
-                    format!("{path} = {} kg makes the robot's total mass overflow f64", num(mass)),
-                ));
-            }
+        let payload_mass = f.get("payload").map(|n| (payload.mass, (n, "payload.mass".to_owned())));
+        if let Some((mass, (node, path))) =
+            super::where_the_total_mass_overflows(masses.chain(payload_mass))
+        {
+            return Err(self.err(
+                node,
+                format!("{path} = {} kg makes the robot's total mass overflow f64", num(mass)),
+            ));
         }
 
         Ok(Robot {

@@ -36,21 +36,16 @@ impl<'a> Reader<'a, '_> {
         if links.is_empty() {
             return Err(self.err(root, "the robot has no <link>".to_owned()));
         }
-        // Each mass is finite, but their sum can overflow (as in a YAML
-        // robot file): refused at the link where it runs over.
-        let mut total = 0.0;
-        for l in &links {
-            total += l.link.mass;
-            if !total.is_finite() {
-                return Err(self.err(
-                    l.node,
-                    format!(
-                        "the mass of link {} ({} kg) makes the robot's total mass overflow f64",
-                        quote(l.name),
-                        num(l.link.mass)
-                    ),
-                ));
-            }
+        let masses = links.iter().map(|l| (l.link.mass, l));
+        if let Some((mass, l)) = crate::loader::where_the_total_mass_overflows(masses) {
+            return Err(self.err(
+                l.node,
+                format!(
+                    "the mass of link {} ({} kg) makes the robot's total mass overflow f64",
+                    quote(l.name),
+                    num(mass)
+                ),
+            ));
         }
         let mut joints: Vec<JointData> = Vec::new();
         let mut joint_names: BTreeMap<&str, ()> = BTreeMap::new();
