@@ -219,6 +219,14 @@ fn positioned_errors() {
             "9:8:",
             "loads must list at least one load, found an empty list",
         ),
+        (
+            // A duration of 1e-320 s: f64 keeps three digits of it.
+            "a subnormal duration",
+            scenario(GOOD).replace("duration: 7.29", "duration: 1e-320"),
+            "7:48:",
+            "profile.duration = 1e-320 is subnormal (below 2.2e-308, where f64 keeps few \
+             digits): write 0 or a larger value",
+        ),
         ("YAML syntax", scenario(GOOD).replace("samples: 101", "samples: [101"), "", "invalid YAML"),
         ("empty file", String::new(), "1:1:", "the file is empty"),
     ];

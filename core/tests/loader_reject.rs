@@ -829,3 +829,20 @@ fn masses_whose_sum_overflows_are_refused_where_it_runs_over() {
     let robot = Robot::from_yaml_str(&largest, "arm.yaml").expect("finite total mass");
     assert_eq!(robot.total_mass(), f64::MAX);
 }
+
+#[test]
+fn subnormal_numbers_are_refused_at_the_value() {
+    // A mass of 1e-320 kg would load, and then every mass matrix would be
+    // singular; in a unit too (1e-318 mm is 1e-321 m).
+    let text = joint("link: {mass: 1e-320}");
+    let column = text.lines().nth(2).and_then(|l| l.find("1e-320")).expect("the value") + 1;
+    reject(&text, 3, column, "joints[0].link.mass = 1e-320 is subnormal (below 2.2e-308");
+    let text = joint("d: 1e-318 mm");
+    let column = text.lines().nth(2).and_then(|l| l.find("1e-318")).expect("the value") + 1;
+    reject(&text, 3, column, "joints[0].d = 1e-321 is subnormal");
+    // Zero, and the smallest normal number, are numbers.
+    for value in ["0", "-0.0", "2.2250738585072014e-308"] {
+        let text = joint(&format!("d: {value}"));
+        assert!(Robot::from_yaml_str(&text, "arm.yaml").is_ok(), "{value}");
+    }
+}

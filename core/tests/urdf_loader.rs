@@ -530,3 +530,11 @@ fn masses_whose_sum_overflows_are_refused_at_the_link_where_it_runs_over() {
     let one = ARM.replace(r#"<mass value="5"/>"#, r#"<mass value="1e308"/>"#);
     assert!(load(&one, &none()).is_ok());
 }
+
+#[test]
+fn subnormal_numbers_are_refused_at_the_value() {
+    let text = arm("").replace(r#"<mass value="2"/>"#, r#"<mass value="1e-320"/>"#);
+    refused_value(&text, r#"<mass value="1e-320""#, "value", "<mass value> = 1e-320 is subnormal");
+    let text = arm("").replace(r#"<axis xyz="1 0 0"/>"#, r#"<axis xyz="1 5e-324 0"/>"#);
+    refused_value(&text, r#"<axis xyz="1 5e-324"#, "xyz", "<axis xyz> = 5e-324 is subnormal");
+}

@@ -256,6 +256,22 @@ pub(crate) fn where_the_total_mass_overflows<T>(
     })
 }
 
+/// Why a finite `value` is no number for a robot or a scenario: `None`
+/// unless it is subnormal (not zero, below `f64::MIN_POSITIVE`, 2.2e-308),
+/// where `f64` keeps few digits and no product of it with a robot's other
+/// values is meaningful (a mass of 1e-320 loads, then every mass matrix is
+/// singular); the rest of a sentence that names the value first. For both
+/// loaders and the scenario reader.
+pub fn subnormal_error(value: f64) -> Option<String> {
+    (value != 0.0 && value.abs() < f64::MIN_POSITIVE).then(|| {
+        format!(
+            "{} is subnormal (below 2.2e-308, where f64 keeps few digits): write 0 or a larger \
+             value",
+            crate::readable::Readable(value)
+        )
+    })
+}
+
 fn too_large(len: usize) -> String {
     format!("the file is too large: {len} bytes (at most {MAX_FILE_BYTES})")
 }

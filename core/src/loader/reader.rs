@@ -246,7 +246,16 @@ impl<'a> Reader<'a> {
                 )
             }
         };
-        expr::eval(s, dim).map_err(|e| self.err(n, expr_message(path, s, dim, e)))
+        let v = expr::eval(s, dim).map_err(|e| self.err(n, expr_message(path, s, dim, e)))?;
+        self.normal(n, path, v)
+    }
+
+    /// `v` unless it is subnormal ([`super::subnormal_error`]), an error at `n`.
+    fn normal(&self, n: &Node, path: &str, v: f64) -> R<f64> {
+        match super::subnormal_error(v) {
+            Some(why) => Err(self.err(n, format!("{path} = {why}"))),
+            None => Ok(v),
+        }
     }
 
     /// The number under `key` in `f`, or `default` when the key is absent.

@@ -270,6 +270,9 @@ impl<'a> Reader<'a, '_> {
                 format!("{what} must be finite, found {}", num(v)),
             ));
         }
+        if let Some(why) = crate::loader::subnormal_error(v) {
+            return Err(self.err_attr(node, attr, format!("{what} = {why}")));
+        }
         Ok(v)
     }
 
@@ -303,6 +306,9 @@ impl<'a> Reader<'a, '_> {
                     attr,
                     format!("{what} must be finite, found {}", quote(word)),
                 ));
+            }
+            if let Some(why) = crate::loader::subnormal_error(v) {
+                return Err(self.err_attr(node, attr, format!("{what} = {why}")));
             }
             if let Some(slot) = out.get_mut(i) {
                 *slot = v;
