@@ -457,6 +457,14 @@ fn huge_and_tiny_numbers_in_errors_are_written_short() {
         path_str(&scenario_file("stiff", &seed_with("{natural_frequency: 1e5, step: 0.001}"))),
     ]));
     assert!(e.contains("the step must be below 0.0000278 s"), "{e}");
+    assert!(e.contains("the step times the natural frequency is 100, above"), "{e}");
+    assert_no_non_finite_text(&e);
+    // A natural frequency of 1e308: `h w` in exponent form, not 306 digits.
+    let e = fails(&run(&[
+        "simulate",
+        path_str(&scenario_file("stiffest", &seed_with("{natural_frequency: 1e308, step: 0.001}"))),
+    ]));
+    assert!(e.contains("the step times the natural frequency is 1e305, above"), "{e}");
     assert_no_non_finite_text(&e);
 }
 

@@ -189,8 +189,9 @@ fn stability_hint(step: f64, natural_frequency: f64) -> String {
     let hw = step * natural_frequency;
     if hw > RK4_STABILITY {
         format!(
-            "; the step times the natural frequency is {hw:.3}, above RK4's stability limit of \
+            "; the step times the natural frequency is {}, above RK4's stability limit of \
              about {RK4_STABILITY}: the step must be below {} s, and well below for accuracy",
+            Readable(significant(hw)),
             Readable(significant(RK4_STABILITY / natural_frequency))
         )
     } else {
