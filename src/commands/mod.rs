@@ -7,7 +7,7 @@ pub use urdf::convert_to_urdf;
 
 use robodyn::kinematics::{Kinematics, ToolKinematics};
 use robodyn::loader::urdf::UrdfOptions;
-use robodyn::loader::yaml::joint_value_error;
+use robodyn::loader::yaml::first_joint_value_error;
 use robodyn::nalgebra::{SMatrix, SVector};
 use robodyn::{DynamicNewtonEuler, Dynamics, JointType, NewtonEuler, Robot};
 use robodyn_codegen::stats::OpCounts;
@@ -167,10 +167,7 @@ pub fn eval(
     for (index, state) in states.iter().enumerate() {
         let in_file = |e: String| format!("{file}: {e}");
         let q = read_vector(state, "q", index, dof).map_err(in_file)?;
-        let beyond = q.iter().zip(&robot.joints).enumerate().find_map(|(j, (&value, joint))| {
-            joint_value_error(joint.joint_type, value).map(|why| (j, why))
-        });
-        if let Some((j, why)) = beyond {
+        if let Some((j, why)) = first_joint_value_error(&robot, &q) {
             return Err(in_file(format!("states[{index}].q[{j}] = {why}")));
         }
         let qd = read_vector(state, "qd", index, dof).map_err(in_file)?;

@@ -29,7 +29,7 @@ use crate::analyze::{self, bundled, output::slugs, robot_file, Solver};
 use output::{FreeRecorder, TrackingRecorder};
 use robodyn::analysis::{JointStatistics, LimitViolation, Load, PathSampler};
 use robodyn::kinematics::ToolKinematics;
-use robodyn::loader::yaml::joint_value_error;
+use robodyn::loader::yaml::first_joint_value_error;
 use robodyn::model::JointLimits;
 use robodyn::nalgebra::{SVector, Vector3};
 use robodyn::readable::Readable;
@@ -401,9 +401,7 @@ pub fn free(args: FreeArgs<'_>) -> Result<String, String> {
             if let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
                 return Err(format!("--start value {} must be finite, found {v}", i + 1));
             }
-            let types = robot.joints.iter().map(|j| j.joint_type);
-            let beyond = values.iter().zip(types).map(|(&v, t)| joint_value_error(t, v));
-            if let Some((i, e)) = beyond.enumerate().find_map(|(i, e)| Some((i, e?))) {
+            if let Some((i, e)) = first_joint_value_error(&robot, values) {
                 return Err(format!("--start value {} = {e}", i + 1));
             }
             values.to_vec()

@@ -59,6 +59,17 @@ pub fn joint_value_error(joint_type: JointType, value: f64) -> Option<String> {
     }
 }
 
+/// The first of `values` (one per joint of `robot`, in its order) that is
+/// no joint value to start or move from, with [`joint_value_error`]'s
+/// reason; for joint values given outside a robot file (a states file,
+/// a command line).
+pub fn first_joint_value_error(robot: &Robot, values: &[f64]) -> Option<(usize, String)> {
+    let types = robot.joints.iter().map(|joint| joint.joint_type);
+    values.iter().zip(types).enumerate().find_map(|(i, (&value, joint_type))| {
+        joint_value_error(joint_type, value).map(|why| (i, why))
+    })
+}
+
 /// Why `value` (rad, finite) is not a fixed angle of a robot's geometry
 /// (`alpha`, a prismatic joint's `theta`, an `rpy` angle): as
 /// [`joint_value_error`], the same bound.
@@ -202,14 +213,15 @@ impl Reader<'_> {
             Some(n) => self.link(n, "payload")?,
             None => Link::default(),
         };
+        // (The joint's index, `None` for the payload.)
         let masses =
-            joints.iter().zip(items).enumerate().map(|(i, (joint, item))| {
-                (joint.link.mass, (item, format!("joints[{i}].link.mass")))
-            });
-        let payload_mass = f.get("payload").map(|n| (payload.mass, (n, "payload.mass".to_owned())));
-        if let Some((mass, (node, path))) =
+            joints.iter().zip(items).enumerate().map(|(i, (j, n))| (j.link.mass, (n, Some(i))));
+        let payload_mass = f.get("payload").map(|n| (payload.mass, (n, None)));
+        if let Some((mass, (node, joint))) =
             super::where_the_total_mass_overflows(masses.chain(payload_mass))
         {
+            let path =
+                joint.map_or("payload.mass".to_owned(), |i| format!("joints[{i}].link.mass"));
             return Err(self.err(
                 node,
                 format!("{path} = {} kg makes the robot's total mass overflow f64", num(mass)),

@@ -44,7 +44,9 @@ pub use super::expr::{eval, Dim, ExprError, MAX_DEPTH as MAX_EXPR_DEPTH, MAX_LEN
 pub use super::message::{num, quote};
 pub use super::node::{Kind, Node};
 pub use super::reader::{found, Fields, Reader};
-pub use super::schema::{fixed_angle_error, joint_dim, joint_value_error, MAX_JOINT_VALUE};
+pub use super::schema::{
+    first_joint_value_error, fixed_angle_error, joint_dim, joint_value_error, MAX_JOINT_VALUE,
+};
 
 use super::{too_large, LoadError, MAX_FILE_BYTES};
 
