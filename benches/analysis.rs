@@ -13,7 +13,10 @@
 //!
 //! - `analysis/default`: `PathAnalysis::run` on a `LineSampler` with the
 //!   three loads of Table 2 (unloaded, 5 kg + 5 N·m, 10 kg + 10 N·m), the
-//!   loop `robodyn analyze` runs;
+//!   loop `robodyn analyze --threads 1` runs;
+//! - `analysis/two_threads`: the same on two threads
+//!   (`PathAnalysis::run_parallel`, bit for bit the same results), as
+//!   `robodyn analyze` runs it on a two-core machine;
 //! - `analysis/line_sampler`: the `LineSampler` alone, four samples a call
 //!   as the analysis asks for them (inverse kinematics in `F64x4` lanes,
 //!   joint rates, Jacobian): what the analysis spends on the path, without
@@ -93,8 +96,17 @@ fn main() {
     // Sanity: the run succeeds before it is timed.
     run();
 
+    let run_on_two = || {
+        let mut cases = s.loads.map(LoadCase::new);
+        let mut path = LineSampler::new(black_box(&s.line), &s.ik, black_box(&s.start));
+        analysis.run_parallel(&mut path, &mut cases, 2, |_| {}).expect("the scenario runs");
+        cases
+    };
+    assert_eq!(run_on_two(), run(), "two threads give one thread's results");
+
     let mut group = c.benchmark_group("analysis");
     group.bench_function("default", |b| b.iter(run));
+    group.bench_function("two_threads", |b| b.iter(run_on_two));
 
     let times: Vec<f64> =
         (0..SAMPLES).map(|k| analysis.sample_time(s.line.duration(), k)).collect();

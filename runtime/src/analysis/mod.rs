@@ -17,6 +17,7 @@
 //! PathStatistics<N>::push(t, q, qd, qdd, tau) max |qd|, |qdd|, |tau|, RMS tau,
 //!                                             peak |P|, ∫|P| dt, limit violations
 //! PathAnalysis::new(dyn, g).run(path, cases)  the whole loop, any number of LoadCases
+//!   .run_parallel(path, cases, threads)       the same on threads, bit for bit (std)
 //! ```
 //!
 //! # Sign conventions
@@ -47,6 +48,8 @@
 #![warn(missing_docs)]
 
 pub mod load;
+#[cfg(feature = "std")]
+mod parallel;
 mod path;
 mod run;
 pub mod stats;
@@ -55,9 +58,12 @@ pub use load::{
     joint_torques, joint_torques_at, load_torques, load_torques_in_lanes, Load, ToolLanes,
     ToolMotion, ToolState,
 };
+#[cfg(feature = "std")]
+pub use parallel::MIN_PART_SAMPLES;
 pub use path::{
     rpy, sample_cartesian, sample_cartesian_with_tool, sample_joint, CartesianSampler,
-    JointPathSampler, JointSample, LineSampler, PathError, PathFailure, PathSampler, Sampled,
+    JointPathSampler, JointSample, LineSampler, PathError, PathFailure, PathSampler,
+    ResumableSampler, Sampled,
 };
 pub use run::{LoadCase, PathAnalysis, PathPoint};
 pub use stats::{JointStatistics, LimitKind, LimitViolation, PathStatistics, SampleError};

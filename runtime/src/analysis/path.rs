@@ -388,6 +388,16 @@ pub trait PathSampler<const N: usize> {
     }
 }
 
+/// A [`PathSampler`] whose copies can sample later parts of a path on
+/// other threads ([`PathAnalysis::run_parallel`]): what it gives next
+/// depends only on the joints of its latest sample, so a copy that took a
+/// sample with the same joints, however it got there, continues bit for
+/// bit as the original would. [`LineSampler`] continues its latest
+/// sample's branch and turn; a [`JointPathSampler`] keeps nothing.
+///
+/// [`PathAnalysis::run_parallel`]: super::PathAnalysis::run_parallel
+pub trait ResumableSampler<const N: usize>: PathSampler<N> + Clone + Send {}
+
 /// [`PathSampler::sample_block`] by one [`PathSampler::sample`] a time.
 fn sample_each<const N: usize, P: PathSampler<N> + ?Sized>(
     sampler: &mut P,
@@ -591,6 +601,11 @@ impl PathSampler<6> for LineSampler<'_> {
     }
 }
 
+// Its state is the latest sample's joints and their singularity measures
+// (a function of the joints, `SphericalWristIk::measures`); the rest is
+// rewritten by each block.
+impl ResumableSampler<6> for LineSampler<'_> {}
+
 /// A joint-space trajectory ([`JointTrajectory`]: a [`JointQuintic`],
 /// a [`JointLine`]) with the tool kinematics ([`ToolKinematics`]: generated
 /// code, or the generic [`Kinematics`]) for the tool's motion.
@@ -598,11 +613,21 @@ impl PathSampler<6> for LineSampler<'_> {
 /// [`JointQuintic`]: crate::trajectory::JointQuintic
 /// [`JointLine`]: crate::trajectory::JointLine
 /// [`Kinematics`]: crate::kinematics::Kinematics
-#[derive(Clone, Copy, Debug)]
+#[derive(Debug)]
 pub struct JointPathSampler<'a, P: ?Sized, K: ?Sized> {
     path: &'a P,
     kinematics: &'a K,
 }
+
+// By hand: derived, they would ask `P` and `K` to be `Clone`, not only the
+// references.
+impl<P: ?Sized, K: ?Sized> Clone for JointPathSampler<'_, P, K> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<P: ?Sized, K: ?Sized> Copy for JointPathSampler<'_, P, K> {}
 
 impl<'a, P: ?Sized, K: ?Sized> JointPathSampler<'a, P, K> {
     /// `path` on the robot whose tool `kinematics` gives.
@@ -625,6 +650,13 @@ where
         let s = sample_joint(self.path, t);
         Ok((s, ToolState::new(self.kinematics, &s.q, &s.qd, &s.qdd)))
     }
+}
+
+impl<const N: usize, P, K> ResumableSampler<N> for JointPathSampler<'_, P, K>
+where
+    P: JointTrajectory<N> + Sync + ?Sized,
+    K: ToolKinematics<N> + Sync + ?Sized,
+{
 }
 
 /// The joint state of a joint-space trajectory at `t` (clamped into its

@@ -14,6 +14,9 @@ use robodyn_core::lanes::F64x4;
 use robodyn_core::model::JointLimits;
 use robodyn_core::{Dynamics, Real};
 
+/// The samples of one SIMD pass of the dynamics.
+pub(super) const LANES: usize = <F64x4 as Real>::LANES;
+
 /// 2,001 samples, as the seed paper's scenario.
 const DEFAULT_SAMPLES: usize = 2001;
 
@@ -142,87 +145,189 @@ impl<'d, D> PathAnalysis<'d, D> {
         F: FnMut(&PathPoint<'_, N>),
     {
         let duration = path.duration();
+        self.run_range(path, cases, duration, 0, self.samples, &mut observe).map(|_| ())
+    }
+
+    /// [`PathAnalysis::run`] from sample `first` (a multiple of
+    /// [`LANES`], so that the blocks are those of a whole run) up to `end`
+    /// (not included): the joints of the last sample, if one was taken.
+    pub(super) fn run_range<const N: usize, P, F>(
+        &self,
+        path: &mut P,
+        cases: &mut [LoadCase<N>],
+        duration: f64,
+        mut first: usize,
+        end: usize,
+        observe: &mut F,
+    ) -> Result<Option<SVector<f64, N>>, PathError>
+    where
+        D: Dynamics<N, F64x4>,
+        P: PathSampler<N> + ?Sized,
+        F: FnMut(&PathPoint<'_, N>),
+    {
         // Blocks of one SIMD pass: the states of up to `LANES` samples, their
         // robot torques in one batched call (bit-identical to one call per
         // sample, `crate::batch`), then each sample in order through the
-        // loads, the statistics and the observer.
-        const LANES: usize = <F64x4 as Real>::LANES;
-        // Each sampler result stays in the slot it was written to (one is
-        // some 700 bytes, and unpacking it into another slot was a copy per
-        // sample).
-        let mut first = 0;
-        while first < self.samples {
+        // loads, the statistics and the observer. Each sampler result stays
+        // in the slot it was written to (one is some 700 bytes, and
+        // unpacking it into another slot was a copy per sample).
+        let mut last = None;
+        while first < end {
             let mut block: [Option<Sampled<N>>; LANES] = [None; LANES];
-            let count = (self.samples - first).min(LANES);
-            let times: [f64; LANES] =
-                core::array::from_fn(|k| self.sample_time(duration, first + k));
-            path.sample_block(times.get(..count).unwrap_or(&times), &mut block);
-            // Empty slots (past the end, after a failure) compute a zero
-            // state whose torque is dropped. (A loop: `array::from_fn` over
-            // the slots was a tenth of the analysis in a profile.)
-            let mut q = [SVector::<f64, N>::zeros(); LANES];
-            let mut qd = q;
-            let mut qdd = q;
-            let states = q.iter_mut().zip(&mut qd).zip(&mut qdd);
-            for (slot, ((q, qd), qdd)) in block.iter().zip(states) {
-                if let Some(Ok((sample, _))) = slot {
-                    (*q, *qd, *qdd) = (sample.q, sample.qd, sample.qdd);
-                }
+            let loads = cases.iter().map(|case| &case.load);
+            let mut torques = BlockTorques::ZERO;
+            self.sample_block(path, duration, (first, end), &mut block, loads, &mut torques);
+            for (k, (sample, tool)) in taken(&block).enumerate() {
+                let torque =
+                    |index, load: &Load| torques.of(k, index, load, tool, &self.gravity_world);
+                self.take(first + k, sample, tool, cases, torque, observe)?;
+                last = Some(sample.q);
             }
-            let mut robot = [SVector::<f64, N>::zeros(); LANES];
-            Batch::<F64x4>::inverse_dynamics_of_equal_lengths(
-                self.dynamics,
-                &q,
-                &qd,
-                &qdd,
-                &mut robot,
-            );
-            // The loads' torques of the samples the sampler solved in lanes,
-            // in lanes too (the first `MAX_LOADS_IN_LANES` loads), each lane
-            // bit for bit `load_torques` of its sample.
-            let mut in_lanes = [[SVector::<f64, N>::zeros(); LANES]; MAX_LOADS_IN_LANES];
-            let tool_lanes = path.tool_lanes();
-            let lane_samples = tool_lanes.map_or(0, |lanes| lanes.samples.min(LANES));
-            if let Some(lanes) = tool_lanes {
-                for (torques, case) in in_lanes.iter_mut().zip(cases.iter()) {
-                    if !case.load.is_none() {
-                        let packed = load_torques_in_lanes(&lanes, &case.load, &self.gravity_world);
-                        F64x4::unpack(&packed, torques);
-                    }
-                }
-            }
-            let samples = block.iter().map_while(|slot| slot.as_ref()?.as_ref().ok());
-            for (k, ((sample, tool), robot)) in samples.zip(&robot).enumerate() {
-                let index = first + k;
-                let t = sample.t;
-                for (load, case) in cases.iter_mut().enumerate() {
-                    case.torque = *robot;
-                    if !case.load.is_none() {
-                        let from_lanes = in_lanes.get(load).and_then(|torques| torques.get(k));
-                        case.torque += match from_lanes {
-                            Some(torque) if k < lane_samples => *torque,
-                            _ => load_torques(tool, &case.load, &self.gravity_world),
-                        };
-                    }
-                    // The joint state is finite (the sampler checked it), so
-                    // only the torque can be rejected.
-                    let s = sample;
-                    case.statistics.push(t, &s.q, &s.qd, &s.qdd, &case.torque).map_err(|_| {
-                        PathError {
-                            t,
-                            position: tool.motion.position,
-                            rpy: rpy(&tool.motion.rotation),
-                            reason: PathFailure::NonFiniteTorque { load },
-                        }
-                    })?;
-                }
-                observe(&PathPoint { index, sample, tool, cases });
-            }
-            if let Some(Some(Err(e))) = block.iter().find(|slot| matches!(slot, Some(Err(_)))) {
-                return Err(*e);
+            if let Some(e) = first_error(&block) {
+                return Err(e);
             }
             first += LANES;
         }
+        Ok(last)
+    }
+
+    /// The samples from `first` (up to [`LANES`] of them, before `end`)
+    /// into `block`, and into `torques` (zero) what their torques with
+    /// `loads` take from lanes ([`BlockTorques`]).
+    #[inline(always)]
+    pub(super) fn sample_block<'l, const N: usize, P>(
+        &self,
+        path: &mut P,
+        duration: f64,
+        (first, end): (usize, usize),
+        block: &mut [Option<Sampled<N>>; LANES],
+        loads: impl Iterator<Item = &'l Load>,
+        torques: &mut BlockTorques<N>,
+    ) where
+        D: Dynamics<N, F64x4>,
+        P: PathSampler<N> + ?Sized,
+    {
+        let count = end.saturating_sub(first).min(LANES);
+        let times: [f64; LANES] = core::array::from_fn(|k| self.sample_time(duration, first + k));
+        path.sample_block(times.get(..count).unwrap_or(&times), block);
+        // Empty slots (past the end, after a failure) compute a zero
+        // state whose torque is dropped. (A loop: `array::from_fn` over
+        // the slots was a tenth of the analysis in a profile.)
+        let mut q = [SVector::<f64, N>::zeros(); LANES];
+        let mut qd = q;
+        let mut qdd = q;
+        let states = q.iter_mut().zip(&mut qd).zip(&mut qdd);
+        for (slot, ((q, qd), qdd)) in block.iter().zip(states) {
+            if let Some(Ok((sample, _))) = slot {
+                (*q, *qd, *qdd) = (sample.q, sample.qd, sample.qdd);
+            }
+        }
+        Batch::<F64x4>::inverse_dynamics_of_equal_lengths(
+            self.dynamics,
+            &q,
+            &qd,
+            &qdd,
+            &mut torques.robot,
+        );
+        // The loads' torques of the samples the sampler solved in lanes,
+        // in lanes too (the first `MAX_LOADS_IN_LANES` loads), each lane
+        // bit for bit `load_torques` of its sample.
+        if let Some(lanes) = path.tool_lanes() {
+            torques.lane_samples = lanes.samples.min(LANES);
+            for (in_lanes, load) in torques.in_lanes.iter_mut().zip(loads) {
+                if !load.is_none() {
+                    let packed = load_torques_in_lanes(&lanes, load, &self.gravity_world);
+                    F64x4::unpack(&packed, in_lanes);
+                }
+            }
+        }
+    }
+
+    /// Sample `index` (`sample`, `tool`) through every case: its torque,
+    /// `torque(load number, load)`, then its statistics; then `observe`.
+    #[inline(always)]
+    pub(super) fn take<const N: usize, F>(
+        &self,
+        index: usize,
+        sample: &JointSample<N>,
+        tool: &ToolState<N>,
+        cases: &mut [LoadCase<N>],
+        torque: impl Fn(usize, &Load) -> SVector<f64, N>,
+        observe: &mut F,
+    ) -> Result<(), PathError>
+    where
+        F: FnMut(&PathPoint<'_, N>),
+    {
+        let t = sample.t;
+        for (load, case) in cases.iter_mut().enumerate() {
+            case.torque = torque(load, &case.load);
+            // The joint state is finite (the sampler checked it), so only
+            // the torque can be rejected.
+            let s = sample;
+            case.statistics.push(t, &s.q, &s.qd, &s.qdd, &case.torque).map_err(|_| PathError {
+                t,
+                position: tool.motion.position,
+                rpy: rpy(&tool.motion.rotation),
+                reason: PathFailure::NonFiniteTorque { load },
+            })?;
+        }
+        observe(&PathPoint { index, sample, tool, cases });
         Ok(())
+    }
+}
+
+/// The samples of a block of [`LANES`] slots that the sampler gave, in
+/// order, up to the first error or empty slot.
+pub(super) fn taken<const N: usize>(
+    block: &[Option<Sampled<N>>],
+) -> impl Iterator<Item = &(JointSample<N>, ToolState<N>)> {
+    block.iter().map_while(|slot| slot.as_ref()?.as_ref().ok())
+}
+
+/// The error of a block, if the sampler gave one.
+pub(super) fn first_error<const N: usize>(block: &[Option<Sampled<N>>]) -> Option<PathError> {
+    block.iter().find_map(|slot| slot.as_ref()?.as_ref().err()).copied()
+}
+
+/// The torques of one block of samples without the loads' part: each
+/// sample's robot torque and, for the samples the sampler solved in lanes,
+/// the first [`MAX_LOADS_IN_LANES`] loads' part (`-J^T w`).
+pub(super) struct BlockTorques<const N: usize> {
+    robot: [SVector<f64, N>; LANES],
+    in_lanes: [[SVector<f64, N>; LANES]; MAX_LOADS_IN_LANES],
+    /// how many samples, from the first, have their loads' part in `in_lanes`
+    lane_samples: usize,
+}
+
+impl<const N: usize> BlockTorques<N> {
+    /// Before a block: no torques, none from lanes.
+    pub(super) const ZERO: Self = BlockTorques {
+        robot: [SVector::from_array_storage(nalgebra::ArrayStorage([[0.0; N]])); LANES],
+        in_lanes: [[SVector::from_array_storage(nalgebra::ArrayStorage([[0.0; N]])); LANES];
+            MAX_LOADS_IN_LANES],
+        lane_samples: 0,
+    };
+
+    /// The joint torque of the block's sample `k` (its tool state `tool`)
+    /// with load number `index`, `load`: the robot's plus the load's part,
+    /// from lanes where the sampler gave them.
+    #[inline(always)]
+    pub(super) fn of(
+        &self,
+        k: usize,
+        index: usize,
+        load: &Load,
+        tool: &ToolState<N>,
+        gravity_world: &Vector3<f64>,
+    ) -> SVector<f64, N> {
+        let mut torque = self.robot.get(k).copied().unwrap_or_else(SVector::zeros);
+        if !load.is_none() {
+            let from_lanes = self.in_lanes.get(index).and_then(|torques| torques.get(k));
+            torque += match from_lanes {
+                Some(lanes) if k < self.lane_samples => *lanes,
+                _ => load_torques(tool, load, gravity_world),
+            };
+        }
+        torque
     }
 }
