@@ -15,8 +15,11 @@
 //!   three loads of Table 2 (unloaded, 5 kg + 5 N·m, 10 kg + 10 N·m), the
 //!   loop `robodyn analyze --threads 1` runs;
 //! - `analysis/two_threads`: the same on two threads
-//!   (`PathAnalysis::run_parallel`, bit for bit the same results), as
-//!   `robodyn analyze` runs it on a two-core machine;
+//!   (`PathAnalysis::run_parallel`, bit for bit the same results); with
+//!   `--bench`, it then prints the wall time of 1,000 interleaved pairs of
+//!   runs, one thread then two (minimum, median, 90th percentile, and the
+//!   median of the pairs' ratios): on a shared host the times of one run
+//!   spread over 2x, and a mean hides which runs had a second core;
 //! - `analysis/line_sampler`: the `LineSampler` alone, four samples a call
 //!   as the analysis asks for them (inverse kinematics in `F64x4` lanes,
 //!   joint rates, Jacobian): what the analysis spends on the path, without
@@ -34,7 +37,7 @@ use robodyn::trajectory::{CartesianLine, Profile};
 use robodyn_testkit::{elbow_down_start, robot};
 use std::f64::consts::PI;
 use std::hint::black_box;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 /// The generated dynamics of the seed arm. Its gravity is in the base frame;
 /// the scenario's base only translates, so it is the world's.
@@ -50,6 +53,41 @@ struct Scenario {
     start: SVector<f64, 6>,
     loads: [Load; 3],
     gravity_world: Vector3<f64>,
+}
+
+/// Prints the wall times of 1,000 pairs of runs, `one` then `two`, after
+/// 100 pairs of warm-up.
+fn interleaved<T>(one: &dyn Fn() -> T, two: &dyn Fn() -> T) {
+    const PAIRS: usize = 1000;
+    let time = |run: &dyn Fn() -> T| {
+        let began = Instant::now();
+        black_box(run());
+        began.elapsed().as_secs_f64() * 1e3
+    };
+    for _ in 0..100 {
+        time(one);
+        time(two);
+    }
+    let (mut ones, mut twos, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..PAIRS {
+        let (a, b) = (time(one), time(two));
+        ones.push(a);
+        twos.push(b);
+        ratios.push(a / b);
+    }
+    let quantile = |v: &mut Vec<f64>, q: f64| {
+        v.sort_by(f64::total_cmp);
+        v[((v.len() - 1) as f64 * q) as usize]
+    };
+    println!("\n| analysis, {PAIRS} interleaved pairs | minimum | median | 90th percentile |");
+    println!("|---|---|---|---|");
+    for (label, times) in
+        [("one thread (`run`), ms", &mut ones), ("two threads (`run_parallel`), ms", &mut twos)]
+    {
+        let (min, median, p90) = (quantile(times, 0.0), quantile(times, 0.5), quantile(times, 0.9));
+        println!("| {label} | {min:.3} | {median:.3} | {p90:.3} |");
+    }
+    println!("| one over two, per pair | | {:.2}x | |", quantile(&mut ratios, 0.5));
 }
 
 fn scenario() -> Scenario {
@@ -107,6 +145,12 @@ fn main() {
     let mut group = c.benchmark_group("analysis");
     group.bench_function("default", |b| b.iter(run));
     group.bench_function("two_threads", |b| b.iter(run_on_two));
+    // `cargo test --benches` runs each benchmark once and measures nothing.
+    let filter: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with('-')).collect();
+    let wanted = filter.is_empty() || filter.iter().any(|f| f.contains("two_threads"));
+    if std::env::args().any(|a| a == "--bench") && wanted {
+        interleaved(&run, &run_on_two);
+    }
 
     let times: Vec<f64> =
         (0..SAMPLES).map(|k| analysis.sample_time(s.line.duration(), k)).collect();
