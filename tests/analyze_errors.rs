@@ -300,12 +300,21 @@ fn a_scenario_file_too_large_names_the_limit() {
 }
 
 #[test]
-fn results_too_large_for_f64_name_the_file_the_quantity_the_joint_and_the_load() {
+fn results_too_large_for_f64_are_errors_at_the_load_naming_the_quantity_and_the_joint() {
     // A finite payload so heavy that the torques overflow.
     let text = scenario(GOOD)
         + "loads:\n  - {name: unloaded}\n  - {name: a planet, payload: {mass: 1e306}}\n";
     let e = error_of("overflow", &text);
-    assert!(e.starts_with(" the "), "{e}");
+    // At the load: its line, and the column of its `{`.
+    let line = text.lines().position(|l| l.contains("a planet")).unwrap() + 1;
+    assert!(e.starts_with(&format!("{line}:5: the ")), "{e}");
     assert!(e.contains("of joint ") && e.contains("under load `a planet` is not finite"), "{e}");
     assert!(e.contains("too large for f64"), "{e}");
+    // A moment the wrench takes in, finite but too large, the same way.
+    let text = scenario(GOOD)
+        + "loads:\n  - {name: unloaded}\n  - name: a twist\n    tool_moment: [0, 0, 1e308]\n";
+    let e = error_of("overflow_moment", &text);
+    let line = text.lines().position(|l| l.contains("a twist")).unwrap() + 1;
+    assert!(e.starts_with(&format!("{line}:5: the ")), "{e}");
+    assert!(e.contains("under load `a twist` is not finite"), "{e}");
 }

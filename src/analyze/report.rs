@@ -45,27 +45,29 @@ pub fn check_finite(
     scenario: &Scenario,
     robot: &Robot,
 ) -> Result<(), String> {
-    let load_name = |k: usize| scenario.loads.get(k).map_or("", |l| l.name.as_str());
     let too_large = "is not finite: the scenario's values are too large for f64";
     for (k, r) in results.iter().enumerate() {
+        let load = scenario.loads.get(k);
+        let load_name = load.map_or("", |l| l.name.as_str());
+        // At the load, where the scenario has one written.
+        let error = |message: String| match load.and_then(|l| l.pos) {
+            Some(pos) => scenario.error(pos, message).to_string(),
+            None => format!("{}: {message}", scenario.file),
+        };
         for (i, s) in r.joints.iter().enumerate() {
             if let Some((_, quantity)) = stat_values(s).into_iter().find(|(v, _)| !v.is_finite()) {
                 let joint = robot.joint_names.get(i).map_or("", String::as_str);
-                return Err(format!(
-                    "{}: the {quantity} of joint {} ({joint}) under load `{}` {too_large}",
-                    scenario.file,
-                    i + 1,
-                    load_name(k)
-                ));
+                return Err(error(format!(
+                    "the {quantity} of joint {} ({joint}) under load `{load_name}` {too_large}",
+                    i + 1
+                )));
             }
         }
         for v in &r.violations {
             if ![v.value, v.limit, v.time, v.first_time].iter().all(|x| x.is_finite()) {
-                return Err(format!(
-                    "{}: a limit violation under load `{}` {too_large}",
-                    scenario.file,
-                    load_name(k)
-                ));
+                return Err(error(format!(
+                    "a limit violation under load `{load_name}` {too_large}"
+                )));
             }
         }
     }

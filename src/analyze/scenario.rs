@@ -75,6 +75,8 @@ pub enum PathSpec {
 pub struct NamedLoad {
     pub name: String,
     pub load: Load,
+    /// where the load is written (`None`: no `loads`, the default one)
+    pub pos: Option<Pos>,
 }
 
 /// The profile as written, with where each part is.
@@ -237,7 +239,7 @@ pub fn load_str(
 
     let loads = match f.get("loads") {
         Some(n) => read_loads(&r, n)?,
-        None => vec![NamedLoad { name: "unloaded".to_owned(), load: Load::NONE }],
+        None => vec![NamedLoad { name: "unloaded".to_owned(), load: Load::NONE, pos: None }],
     };
 
     let simulation = match f.get("simulation") {
@@ -562,7 +564,7 @@ fn read_loads(r: &Reader<'_>, n: &Node) -> Result<Vec<NamedLoad>, LoadError> {
                 "[nx, ny, nz] (N·m)",
             )?);
         }
-        loads.push(NamedLoad { name, load });
+        loads.push(NamedLoad { name, load, pos: Some(Pos::of(item)) });
     }
     Ok(loads)
 }
