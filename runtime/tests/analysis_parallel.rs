@@ -6,29 +6,15 @@
 
 mod support;
 
-use core::f64::consts::PI;
 use robodyn::analysis::*;
 use robodyn::kinematics::{IkError, SphericalWristIk};
 use robodyn::model::JointLimits;
-use robodyn::nalgebra::{Rotation3, SVector, Vector3};
-use robodyn::trajectory::{CartesianLine, JointQuintic, ProfileSpec};
+use robodyn::nalgebra::{SVector, Vector3};
+use robodyn::trajectory::JointQuintic;
 use robodyn_testkit::elbow_down_start;
 use std::sync::Mutex;
 use std::thread::{self, ThreadId};
 use support::analysis::*;
-
-/// The seed paper's scenario line (method.md; as `analysis_path.rs`).
-fn scenario_line() -> CartesianLine {
-    let down = Rotation3::from_euler_angles(PI, 0.0, 0.0);
-    CartesianLine::new(
-        Vector3::new(0.5, -0.5, 0.5),
-        down,
-        Vector3::new(0.5, 0.5, 0.5),
-        down,
-        ProfileSpec::TwoSegmentQuintic { duration: 7.29, peak_speed: 0.27 },
-    )
-    .unwrap()
-}
 
 /// Table 2's loads, and a fourth with a tool force.
 fn loads() -> Vec<Load> {

@@ -4,32 +4,17 @@
 
 mod support;
 
-use core::f64::consts::PI;
 use robodyn::analysis::*;
 use robodyn::kinematics::{IkError, Singularity, SingularityMeasures, SphericalWristIk};
 use robodyn::lanes::F64x4;
 use robodyn::model::{Convention, Inertia, JointLimits, Link, Pose};
-use robodyn::nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3, Vector6};
+use robodyn::nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 use robodyn::trajectory::{CartesianLine, JointQuintic, ProfileSpec};
 use robodyn::Dynamics;
 use robodyn::Real;
 use robodyn_testkit::{assert_close, elbow_down_start, Rng};
 use support::analysis::*;
 use support::*;
-
-/// method.md: tool down (rpy [pi, 0, 0]) from (0.5, -0.5, 0.5) to
-/// (0.5, 0.5, 0.5) m, two-segment quintic, T = 7.29 s, peak 0.27 m/s.
-fn scenario_line() -> CartesianLine {
-    let down = Rotation3::from_euler_angles(PI, 0.0, 0.0);
-    CartesianLine::new(
-        Vector3::new(0.5, -0.5, 0.5),
-        down,
-        Vector3::new(0.5, 0.5, 0.5),
-        down,
-        ProfileSpec::TwoSegmentQuintic { duration: 7.29, peak_speed: 0.27 },
-    )
-    .unwrap()
-}
 
 /// Table 2's loads: none, 5 kg with 5 N·m, 10 kg with 10 N·m, the moment
 /// about the tool's z axis (joint 6's axis).

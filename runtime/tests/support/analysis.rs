@@ -1,11 +1,12 @@
 //! The analysis tests' robots: D-H tables with inertial data, and `Arm`s
 //! (kinematics and the generic dynamics) built from them.
 
-use core::f64::consts::{FRAC_PI_2, FRAC_PI_4};
+use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use robodyn::body::{build_bodies, gravity_in_base, BodyModel};
 use robodyn::kinematics::Kinematics;
 use robodyn::model::{Convention, Friction, Inertia, Joint, JointType, Link, Motor, Payload, Pose};
-use robodyn::nalgebra::Vector3;
+use robodyn::nalgebra::{Rotation3, Vector3};
+use robodyn::trajectory::{CartesianLine, ProfileSpec};
 use robodyn::NewtonEuler;
 use robodyn::Transform;
 
@@ -231,4 +232,18 @@ pub fn build<const N: usize>(
 pub fn seed_scenario_arm() -> Arm<6> {
     let base = Pose { xyz: [0.0, 0.0, 0.532], rpy: [0.0; 3] };
     build(Convention::Standard, &seed_joints(), &base, &Pose::IDENTITY)
+}
+
+/// method.md: tool down (rpy [pi, 0, 0]) from (0.5, -0.5, 0.5) to
+/// (0.5, 0.5, 0.5) m, two-segment quintic, T = 7.29 s, peak 0.27 m/s.
+pub fn scenario_line() -> CartesianLine {
+    let down = Rotation3::from_euler_angles(PI, 0.0, 0.0);
+    CartesianLine::new(
+        Vector3::new(0.5, -0.5, 0.5),
+        down,
+        Vector3::new(0.5, 0.5, 0.5),
+        down,
+        ProfileSpec::TwoSegmentQuintic { duration: 7.29, peak_speed: 0.27 },
+    )
+    .unwrap()
 }
