@@ -42,7 +42,8 @@
 //! `J` and, after `qd = J^-1 xd`, `Jd qd`; `J` is solved by its block
 //! structure at the wrist centre), so the loads need no further kinematics.
 //!
-//! Everything is allocation-free and `no_std`; nothing panics. Non-finite
+//! Everything is allocation-free and `no_std` (but for
+//! `PathAnalysis::run_parallel`, with `std`); nothing panics. Non-finite
 //! inputs are errors where there is an error channel ([`PathError`],
 //! [`SampleError`]); the pure functions give finite results for finite input.
 #![warn(missing_docs)]

@@ -192,8 +192,8 @@ impl<'d, D> PathAnalysis<'d, D> {
     }
 
     /// The samples from `first` (up to [`LANES`] of them, before `end`)
-    /// into `block`, and into `torques` (zero) what their torques with
-    /// `loads` take from lanes ([`BlockTorques`]).
+    /// into `block`, and into `torques` (as [`BlockTorques::ZERO`] leaves
+    /// it) their robot torques and the parts of `loads` computed in lanes.
     #[inline(always)]
     pub(super) fn sample_block<'l, const N: usize, P>(
         &self,
@@ -289,9 +289,10 @@ pub(super) fn first_error<const N: usize>(block: &[Option<Sampled<N>>]) -> Optio
     block.iter().find_map(|slot| slot.as_ref()?.as_ref().err()).copied()
 }
 
-/// The torques of one block of samples without the loads' part: each
-/// sample's robot torque and, for the samples the sampler solved in lanes,
-/// the first [`MAX_LOADS_IN_LANES`] loads' part (`-J^T w`).
+/// What one block's joint torques are made of: each sample's robot torque
+/// and, for the samples the sampler solved in lanes, the first
+/// [`MAX_LOADS_IN_LANES`] loads' part (`-J^T w`). [`BlockTorques::of`]
+/// adds the two, computing a load's part where the lanes do not have it.
 pub(super) struct BlockTorques<const N: usize> {
     robot: [SVector<f64, N>; LANES],
     in_lanes: [[SVector<f64, N>; LANES]; MAX_LOADS_IN_LANES],
