@@ -60,10 +60,10 @@ struct Part<const N: usize, P> {
 
 impl<D> PathAnalysis<'_, D> {
     /// [`PathAnalysis::run`] on up to `threads` threads (the calling one
-    /// and `threads - 1` more, each part at least [`MIN_PART_SAMPLES`]
-    /// samples): the same statistics, torques, observer calls (on the
-    /// calling thread, in order) and errors, bit for bit. `path` ends as
-    /// `run` leaves it.
+    /// and `threads - 1` more, at most one per [`MIN_PART_SAMPLES`]
+    /// samples; 0 or 1: `run` itself): the same statistics, torques,
+    /// observer calls (on the calling thread, in order) and errors, bit for
+    /// bit. `path` ends as `run` leaves it.
     ///
     /// Allocates the later parts' samples (some 800 bytes a sample for six
     /// joints and three loads). A thread that cannot be started, or a part
