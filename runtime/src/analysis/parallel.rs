@@ -53,9 +53,6 @@ struct Part<const N: usize, P> {
     torques: Vec<SVector<f64, N>>,
     /// the copy of the sampler after the part's samples
     path: P,
-    /// the first sample the thread did not get to (the part's end, unless
-    /// the run was cancelled or a sample failed)
-    reached: usize,
 }
 
 impl<D> PathAnalysis<'_, D> {
@@ -121,22 +118,12 @@ impl<D> PathAnalysis<'_, D> {
             for (worker, &(start, end)) in workers.into_iter().zip(&ranges) {
                 let part = worker.and_then(|handle| handle.join().ok()).flatten();
                 let taken = match (part, last) {
+                    // (A part is cut short only by an error, or by a
+                    // cancel, which comes only after an error here.)
                     (Some(part), Some(before)) if same_bits(&part.seed, &before) => {
                         let taken = self.take_part(&part, cases, start, &mut observe);
                         *path = part.path;
-                        taken.and_then(|q| {
-                            // (Nothing left unless the part was cancelled,
-                            // which happens only after an error here.)
-                            let rest = self.run_range(
-                                path,
-                                cases,
-                                duration,
-                                part.reached,
-                                end,
-                                &mut observe,
-                            )?;
-                            Ok(rest.or(q))
-                        })
+                        taken
                     }
                     _ => self.run_range(path, cases, duration, start, end, &mut observe),
                 };
@@ -187,7 +174,7 @@ impl<D> PathAnalysis<'_, D> {
             }
             first += LANES;
         }
-        Some(Part { seed, samples, torques, path, reached: first.min(end) })
+        Some(Part { seed, samples, torques, path })
     }
 
     /// A part's samples, from sample `start`, through the statistics and
