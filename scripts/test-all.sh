@@ -12,6 +12,17 @@ cargo clippy --workspace --all-targets --locked -- -D warnings
 echo "== cargo test --workspace"
 cargo test --workspace --locked
 
+echo "== the fused f32 path: a build with FMA (-C target-feature=+avx2,+fma)"
+# Where the target has FMA, f32 and F32x8 round each product that feeds a
+# sum once (robodyn_core::trig_ops::FUSED_F32), so the default build above
+# never runs that path. This runs its tests again in such a build: f32 and
+# F32x8 bit for bit alike, the kernel's bound, the f32 accuracy table.
+# ROBODYN_EXPECT_FUSED makes core/tests/fused.rs fail if it did not fuse.
+fused=(env ROBODYN_EXPECT_FUSED=1 RUSTFLAGS="-C target-feature=+avx2,+fma"
+    cargo test --locked --target-dir target/fma)
+"${fused[@]}" -p robodyn-core --lib --test fused --test trig_f32 --test lanes
+"${fused[@]}" -p robodyn-cli --test batch --test f32_accuracy --test generated_vs_generic
+
 echo "== cargo doc (warnings, broken links included, are errors)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked
 

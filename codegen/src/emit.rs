@@ -326,6 +326,50 @@ impl Writer<'_> {
         }
     }
 
+    /// `a + b` or `a - b` as one of `S::multiply_add(x, y, c)` (`x y + c`),
+    /// `S::multiply_sub(x, y, c)` (`x y - c`) or
+    /// `S::negated_multiply_add(x, y, c)` (`c - x y`), when one of them is
+    /// a product `x y` written inline (a named product is computed once, for
+    /// all its uses), the right-hand one when both are; generic code only.
+    /// Where they do not fuse, these are the product and the sum written
+    /// out, so the results are the same bit for bit ([`Real::multiply_add`]).
+    ///
+    /// [`Real::multiply_add`]: robodyn_core::Real::multiply_add
+    fn multiply_add(
+        &mut self,
+        a: NodeId,
+        b: NodeId,
+        subtract: bool,
+    ) -> Option<(String, Precedence)> {
+        let Number::Generic(scalar) = self.number else {
+            return None;
+        };
+        let (function, (x, y), c) = match (self.inline_product(b), self.inline_product(a)) {
+            (Some(product), _) if subtract => ("negated_multiply_add", product, a),
+            (Some(product), _) => ("multiply_add", product, a),
+            (None, Some(product)) if subtract => ("multiply_sub", product, b),
+            (None, Some(product)) => ("multiply_add", product, b),
+            (None, None) => return None,
+        };
+        self.counts.mul += 1;
+        let x = self.expression(x, Precedence::Sum).0;
+        let y = self.expression(y, Precedence::Sum).0;
+        let c = self.expression(c, Precedence::Sum).0;
+        Some((format!("{scalar}::{function}({x}, {y}, {c})"), Precedence::Atom))
+    }
+
+    /// The factors of `id` when it is a product written inline, not bound
+    /// to a name.
+    fn inline_product(&self, id: NodeId) -> Option<(NodeId, NodeId)> {
+        if let Some(Some(_)) = self.names.get(id as usize) {
+            return None;
+        }
+        match self.graph.node(id) {
+            Node::Mul(x, y) => Some((x, y)),
+            _ => None,
+        }
+    }
+
     /// The expression of `id` (inline unless named), parenthesised for a
     /// context that needs at least precedence `context`.
     fn expression(&mut self, id: NodeId, context: Precedence) -> (String, Precedence) {
@@ -354,11 +398,16 @@ impl Writer<'_> {
                 Node::Cos(a) => (trig_name(self.graph, false, a), Precedence::Atom),
                 Node::Add(a, b) | Node::Sub(a, b) => {
                     self.counts.add += 1;
-                    let op = if matches!(self.graph.node(id), Node::Add(..)) { "+" } else { "-" };
-                    let left = self.expression(a, Precedence::Sum).0;
-                    // The right operand of + or - keeps its own grouping.
-                    let right = self.expression(b, Precedence::Product).0;
-                    (format!("{left} {op} {right}"), Precedence::Sum)
+                    let subtract = matches!(self.graph.node(id), Node::Sub(..));
+                    if let Some(fused) = self.multiply_add(a, b, subtract) {
+                        fused
+                    } else {
+                        let op = if subtract { "-" } else { "+" };
+                        let left = self.expression(a, Precedence::Sum).0;
+                        // The right operand of + or - keeps its own grouping.
+                        let right = self.expression(b, Precedence::Product).0;
+                        (format!("{left} {op} {right}"), Precedence::Sum)
+                    }
                 }
                 Node::Mul(a, b) => {
                     self.counts.mul += 1;

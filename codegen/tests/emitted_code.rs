@@ -39,8 +39,9 @@ fn frictions() -> Robot {
     Robot::from_yaml_str(&yaml, "frictions.yaml").expect("frictions loads")
 }
 
-/// Additions, multiplications and `sin_cos` lanes written in a function's
-/// code (unformatted: binary operators between spaces, one statement a line).
+/// Additions, multiplications, divisions and `sin_cos` lanes written in a
+/// function's code (unformatted: binary operators between spaces, one
+/// statement a line).
 fn written_operations(code: &str) -> (usize, usize, usize, usize) {
     let body: Vec<&str> = code
         .lines()
@@ -51,7 +52,12 @@ fn written_operations(code: &str) -> (usize, usize, usize, usize) {
         |pattern: &str| body.iter().map(|line| line.matches(pattern).count()).sum::<usize>();
     // `sign(x)` is the difference of two comparisons: `__private::sign(x)`
     // in `f64` code, `x.sign()` in code generic over the number type.
-    let additions = count(" + ") + count(" - ") + count("__private::sign(") + count(".sign()");
+    // `S::multiply_add(x, y, c)` is `x * y + c`: a product and a sum, as are
+    // `multiply_sub` and `negated_multiply_add`.
+    let fused =
+        count("::multiply_add(") + count("::multiply_sub(") + count("::negated_multiply_add(");
+    let additions =
+        count(" + ") + count(" - ") + count("__private::sign(") + count(".sign()") + fused;
     let mut angles = count("__private::sin_cos(") + count("S::sin_cos(");
     for line in &body {
         let call = line.split_once("__private::sin_cos_n([").or(line.split_once("S::sin_cos_n(["));
@@ -60,7 +66,7 @@ fn written_operations(code: &str) -> (usize, usize, usize, usize) {
             angles += arguments.split(", ").count();
         }
     }
-    (additions, count(" * "), count(" / "), angles)
+    (additions, count(" * ") + fused, count(" / "), angles)
 }
 
 #[test]

@@ -5,7 +5,9 @@
 //! The lanes are `wide`'s `f64x4` and `f32x8` (SSE2 pairs on the default
 //! x86-64 target, one AVX register with `-C target-cpu=native` on a CPU
 //! that has it, NEON on aarch64). Every operation is the scalar type's
-//! IEEE operation lane by lane, with no fused multiply-add, and `sin_cos`
+//! IEEE operation lane by lane (a multiply-add is fused in `F32x8` exactly
+//! where it is in `f32`, [`crate::trig_ops::FUSED_F32`], and never in
+//! `F64x4`), and `sin_cos`
 //! is the scalar kernel ([`crate::trig`], [`crate::trig_f32`]), written once
 //! over [`crate::trig_ops::TrigOps`], on the whole vector: so each lane of a
 //! result is bit for bit what the scalar type gives for that state
@@ -171,6 +173,24 @@ macro_rules! lanes {
         impl Real for $name {
             type Lane = $scalar;
             const LANES: usize = $lanes;
+
+            /// The lanes' [`TrigOps::mul_add`](crate::trig_ops::TrigOps::mul_add)
+            /// (and `mul_sub`, `neg_mul_add` below): fused for `F32x8` where
+            /// `f32` fuses, never for `F64x4`.
+            #[inline(always)]
+            fn multiply_add(self, a: Self, b: Self) -> Self {
+                $name(crate::trig_ops::TrigOps::mul_add(self.0, a.0, b.0))
+            }
+
+            #[inline(always)]
+            fn multiply_sub(self, a: Self, b: Self) -> Self {
+                $name(crate::trig_ops::TrigOps::mul_sub(self.0, a.0, b.0))
+            }
+
+            #[inline(always)]
+            fn negated_multiply_add(self, a: Self, b: Self) -> Self {
+                $name(crate::trig_ops::TrigOps::neg_mul_add(self.0, a.0, b.0))
+            }
 
             #[inline(always)]
             fn from_lanes(lane: impl FnMut(usize) -> $scalar) -> Self {

@@ -54,6 +54,30 @@ pub trait Real: Scalar + Default + Send + Sync {
         }
     }
 
+    /// `self * a + b`, which generated code writes for a product that feeds
+    /// a sum: rounded once (fused) for `f32` and [`crate::lanes::F32x8`]
+    /// where the target has FMA ([`crate::trig_ops::FUSED_F32`]), and
+    /// otherwise rounded after the product and after the sum, as the two
+    /// operations are: always for `f64` and [`crate::lanes::F64x4`], whose
+    /// results are those of every build. (Not std's `f32::mul_add`, which
+    /// always fuses.)
+    #[inline(always)]
+    fn multiply_add(self, a: Self, b: Self) -> Self {
+        self * a + b
+    }
+
+    /// `self * a - b`, fused as [`Real::multiply_add`] is.
+    #[inline(always)]
+    fn multiply_sub(self, a: Self, b: Self) -> Self {
+        self * a - b
+    }
+
+    /// `b - self * a`, fused as [`Real::multiply_add`] is.
+    #[inline(always)]
+    fn negated_multiply_add(self, a: Self, b: Self) -> Self {
+        b - self * a
+    }
+
     /// `(sin, cos)` of `N` values at once (each lane as
     /// [`Scalar::sin_cos`] would give it, bit for bit).
     #[inline(always)]
@@ -170,6 +194,22 @@ impl Real for f32 {
     const LANES: usize = 1;
 
     single_lane!();
+
+    /// Fused where the target has FMA ([`crate::trig_ops::FUSED_F32`]).
+    #[inline(always)]
+    fn multiply_add(self, a: Self, b: Self) -> Self {
+        crate::trig_ops::TrigOps::mul_add(self, a, b)
+    }
+
+    #[inline(always)]
+    fn multiply_sub(self, a: Self, b: Self) -> Self {
+        crate::trig_ops::TrigOps::mul_sub(self, a, b)
+    }
+
+    #[inline(always)]
+    fn negated_multiply_add(self, a: Self, b: Self) -> Self {
+        crate::trig_ops::TrigOps::neg_mul_add(self, a, b)
+    }
 
     #[inline(always)]
     fn sin_cos_n<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {

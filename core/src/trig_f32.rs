@@ -15,6 +15,10 @@
 //!   `F32x8` lanes, each lane through the same operations.
 //! - Beyond 8192, infinities and NaN: `libm::sincosf` (which computes in
 //!   `f64`, slow on an `f32`-only FPU but never reached by joint angles).
+//! - Where the target has FMA ([`crate::trig_ops::FUSED_F32`]) each product
+//!   that feeds a sum is rounded once with it (`TrigOps::mul_add`): the
+//!   reduction keeps more of `k pi/2`, and the bound below holds for both
+//!   forms (CI runs the tests in both builds).
 //!
 //! The tests measure the error against the correctly rounded value over
 //! millions of arguments (README, Embedding, states the bound).
@@ -100,10 +104,12 @@ pub fn short_path_n<const N: usize>(x: &[f32; N], sin: &mut [f32; N], cos: &mut 
 #[inline(always)]
 pub fn short_path<T: TrigOps<Scalar = f32>>(x: T) -> (T, T, T::Mask) {
     let c = T::splat;
-    let shifted = x * c(FRAC_2_PI) + c(ROUND);
+    // (`a.mul_add(b, c)` is `a * b + c` and `a.neg_mul_add(b, c)` is
+    // `c - a * b`: rounded once where `f32` fuses, `TrigOps::mul_add`.)
+    let shifted = x.mul_add(c(FRAC_2_PI), c(ROUND));
     let k = shifted - c(ROUND);
     let quadrant = shifted.to_bits();
-    let r = ((x - k * c(PIO2_1)) - k * c(PIO2_2)) - k * c(PIO2_3);
+    let r = k.neg_mul_add(c(PIO2_3), k.neg_mul_add(c(PIO2_2), k.neg_mul_add(c(PIO2_1), x)));
     let far = x.abs().not_le(c(FAST_BOUND));
     let (sin, cos) = finish(r, quadrant);
     (sin, cos, far)
@@ -122,11 +128,12 @@ fn far_sin_cos(x: f32) -> (f32, f32) {
 fn finish<T: TrigOps<Scalar = f32>>(r: T, quadrant: T::Bits) -> (T, T) {
     let c = T::splat;
     let z = r * r;
-    let s = r + r * z * (c(S1) + z * (c(S2) + z * c(S3)));
+    let s = (r * z).mul_add(z.mul_add(z.mul_add(c(S3), c(S2)), c(S1)), r);
     // sin r has the sign of r on [-pi/4, pi/4]; the sum above loses it only
     // for r = -0 (-0 + 0 = +0), where this puts it back.
     let s = T::from_bits(s.to_bits() | (r.to_bits() & T::splat_bits(0x8000_0000)));
-    let cos = (c(1.0) - c(0.5) * z) + z * z * (c(C1) + z * (c(C2) + z * c(C3)));
+    let cos =
+        (z * z).mul_add(z.mul_add(z.mul_add(c(C3), c(C2)), c(C1)), c(0.5).neg_mul_add(z, c(1.0)));
     // Quadrant k mod 4: (s, c), (c, -s), (-s, -c), (-c, s).
     let (one, two) = (T::splat_bits(1), T::splat_bits(2));
     let swap = T::wrapping_sub(T::splat_bits(0), quadrant & one);

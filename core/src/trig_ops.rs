@@ -3,9 +3,10 @@
 //! ([`crate::libm_lanes`]) are written in, on one number (`f64`, `f32`)
 //! and on `wide`'s SIMD vectors of them (`f64x4`, `f32x8`): so each kernel
 //! is written once, and a vector runs each lane through exactly the
-//! operations one number goes through (IEEE arithmetic lane by lane, no
-//! fused multiply-add), which is what makes a batch bit-identical to one
-//! call per state.
+//! operations one number goes through (IEEE arithmetic lane by lane), which
+//! is what makes a batch bit-identical to one call per state. The one
+//! fused operation, [`TrigOps::mul_add`] and its two kin, fuses for every
+//! `f32` type alike or for none ([`FUSED_F32`]), and never for `f64`.
 //!
 //! (Before, the lanes ran the scalar kernel on arrays, each angle's vector
 //! stored to the stack and its results loaded back: the same arithmetic,
@@ -62,7 +63,22 @@ pub trait TrigOps:
     fn sqrt(self) -> Self;
     /// The nearest integer, halves away from zero, as `libm::round`.
     fn round(self) -> Self;
+    /// `self * a + b`: rounded once (fused) for the `f32` types where the
+    /// target has FMA ([`FUSED_F32`]), rounded after the product and after
+    /// the sum everywhere else, and always for `f64`.
+    fn mul_add(self, a: Self, b: Self) -> Self;
+    /// `self * a - b`, fused as [`TrigOps::mul_add`] is.
+    fn mul_sub(self, a: Self, b: Self) -> Self;
+    /// `b - self * a`, fused as [`TrigOps::mul_add`] is.
+    fn neg_mul_add(self, a: Self, b: Self) -> Self;
 }
+
+/// Whether the `f32` types ([`f32`], `f32x8` and so the `F32x8` lanes) fuse
+/// [`TrigOps::mul_add`]: where the target has x86's `fma` (`-C
+/// target-cpu=native` on any x86-64 of the last decade). One value for
+/// every `f32` type, so that a lane computes what one `f32` computes, bit
+/// for bit. (`f64` never fuses: its results stay those of every build.)
+pub const FUSED_F32: bool = cfg!(target_feature = "fma");
 
 /// The methods both kinds of [`TrigOps`] take from the type's own of the
 /// same name.
@@ -88,7 +104,7 @@ macro_rules! own_methods {
 }
 
 macro_rules! scalar_ops {
-    ($t:ty, $bits:ty, $sqrt:path, $round:path) => {
+    ($t:ty, $bits:ty, $sqrt:path, $round:path, $ops:ident) => {
         impl TrigOps for $t {
             type Scalar = $t;
             type Bits = $bits;
@@ -142,15 +158,81 @@ macro_rules! scalar_ops {
                     if_false
                 }
             }
+            #[inline(always)]
+            fn mul_add(self, a: Self, b: Self) -> Self {
+                $ops::mul_add(self, a, b)
+            }
+            #[inline(always)]
+            fn mul_sub(self, a: Self, b: Self) -> Self {
+                $ops::mul_sub(self, a, b)
+            }
+            #[inline(always)]
+            fn neg_mul_add(self, a: Self, b: Self) -> Self {
+                $ops::neg_mul_add(self, a, b)
+            }
         }
     };
 }
 
-scalar_ops!(f64, u64, libm::sqrt, libm::round);
-scalar_ops!(f32, u32, libm::sqrtf, libm::roundf);
+scalar_ops!(f64, u64, libm::sqrt, libm::round, f64_ops);
+scalar_ops!(f32, u32, libm::sqrtf, libm::roundf, f32_ops);
+
+/// `f64`'s multiply-adds: two roundings, always.
+mod f64_ops {
+    #[inline(always)]
+    pub fn mul_add(x: f64, a: f64, b: f64) -> f64 {
+        x * a + b
+    }
+    #[inline(always)]
+    pub fn mul_sub(x: f64, a: f64, b: f64) -> f64 {
+        x * a - b
+    }
+    #[inline(always)]
+    pub fn neg_mul_add(x: f64, a: f64, b: f64) -> f64 {
+        b - x * a
+    }
+}
+
+/// `f32`'s multiply-adds: with [`FUSED_F32`](super::FUSED_F32), `wide`'s
+/// fused `f32x4` operation on one lane (`core` has no `f32::mul_add`; LLVM
+/// makes it one scalar `vfmadd`), two roundings otherwise.
+mod f32_ops {
+    use super::FUSED_F32;
+    use wide::f32x4;
+
+    #[inline(always)]
+    fn in_one_lane(op: fn(f32x4, f32x4, f32x4) -> f32x4, x: f32, a: f32, b: f32) -> f32 {
+        let [fused, ..] = op(f32x4::splat(x), f32x4::splat(a), f32x4::splat(b)).to_array();
+        fused
+    }
+    #[inline(always)]
+    pub fn mul_add(x: f32, a: f32, b: f32) -> f32 {
+        if FUSED_F32 {
+            in_one_lane(f32x4::mul_add, x, a, b)
+        } else {
+            x * a + b
+        }
+    }
+    #[inline(always)]
+    pub fn mul_sub(x: f32, a: f32, b: f32) -> f32 {
+        if FUSED_F32 {
+            in_one_lane(f32x4::mul_sub, x, a, b)
+        } else {
+            x * a - b
+        }
+    }
+    #[inline(always)]
+    pub fn neg_mul_add(x: f32, a: f32, b: f32) -> f32 {
+        if FUSED_F32 {
+            in_one_lane(f32x4::mul_neg_add, x, a, b)
+        } else {
+            b - x * a
+        }
+    }
+}
 
 macro_rules! vector_ops {
-    ($t:ty, $scalar:ty, $bits:ty, $bits_scalar:ty) => {
+    ($t:ty, $scalar:ty, $bits:ty, $bits_scalar:ty, $fused:expr) => {
         impl TrigOps for $t {
             type Scalar = $scalar;
             type Bits = $bits;
@@ -205,12 +287,38 @@ macro_rules! vector_ops {
             fn select(mask: Self, if_true: Self, if_false: Self) -> Self {
                 mask.select(if_true, if_false)
             }
+            /// `wide`'s `mul_add` (fused where the target has FMA) when the
+            /// type fuses, the product and the sum otherwise.
+            #[inline(always)]
+            fn mul_add(self, a: Self, b: Self) -> Self {
+                if $fused {
+                    <$t>::mul_add(self, a, b)
+                } else {
+                    self * a + b
+                }
+            }
+            #[inline(always)]
+            fn mul_sub(self, a: Self, b: Self) -> Self {
+                if $fused {
+                    <$t>::mul_sub(self, a, b)
+                } else {
+                    self * a - b
+                }
+            }
+            #[inline(always)]
+            fn neg_mul_add(self, a: Self, b: Self) -> Self {
+                if $fused {
+                    <$t>::mul_neg_add(self, a, b)
+                } else {
+                    b - self * a
+                }
+            }
         }
     };
 }
 
-vector_ops!(wide::f64x4, f64, wide::u64x4, u64);
-vector_ops!(wide::f32x8, f32, wide::u32x8, u32);
+vector_ops!(wide::f64x4, f64, wide::u64x4, u64, false);
+vector_ops!(wide::f32x8, f32, wide::u32x8, u32, FUSED_F32);
 
 #[cfg(test)]
 mod tests {

@@ -17,8 +17,9 @@
 //!
 //! **Bit-identical.** Every lane computes exactly the operations the
 //! single-state call makes, in the same order (the lanes' arithmetic is
-//! IEEE lane by lane, no fused multiply-add anywhere, and their `sin_cos`
-//! is the scalar kernel over the lanes): each result equals what
+//! IEEE lane by lane, a multiply-add fused in `F32x8` exactly where `f32`
+//! fuses it and never in `F64x4`, and their `sin_cos` is the scalar kernel
+//! over the lanes): each result equals what
 //! `robot.inverse_dynamics(&q[i], &qd[i], &qdd[i])` on `S::Lane` gives, bit
 //! for bit. The tests check this for every lane type.
 //!
