@@ -326,16 +326,19 @@ impl Writer<'_> {
         }
     }
 
-    /// `a + b` or `a - b` as one of `S::multiply_add(x, y, c)` (`x y + c`),
-    /// `S::multiply_sub(x, y, c)` (`x y - c`) or
-    /// `S::negated_multiply_add(x, y, c)` (`c - x y`), when one of them is
-    /// a product `x y` written inline (a named product is computed once, for
-    /// all its uses), the right-hand one when both are; generic code only.
-    /// Where they do not fuse, these are the product and the sum written
-    /// out, so the results are the same bit for bit ([`Real::multiply_add`]).
+    /// `a + b` or `a - b` as `S::plus_product(a, x, y)` (`a + x y`) or
+    /// `S::minus_product(a, x, y)` when `b` is a product `x y` written
+    /// inline (a named product is computed once, for all its uses), or as
+    /// `S::product_plus(x, y, b)` (`x y + b`) or `S::product_minus(x, y, b)`
+    /// when `a` is one and `b` is a name, an input or a constant; generic
+    /// code only. The operands are written in the order of `a + x y` (and of
+    /// `x y + b`: `b` has no operation of its own to move), and where these
+    /// do not fuse they are the two operations as written
+    /// ([`Real::plus_product`]): the results are the same bit for bit, and
+    /// the code the compiler makes of them is too.
     ///
-    /// [`Real::multiply_add`]: robodyn_core::Real::multiply_add
-    fn multiply_add(
+    /// [`Real::plus_product`]: robodyn_core::Real::plus_product
+    fn fused_product(
         &mut self,
         a: NodeId,
         b: NodeId,
@@ -344,18 +347,28 @@ impl Writer<'_> {
         let Number::Generic(scalar) = self.number else {
             return None;
         };
-        let (function, (x, y), c) = match (self.inline_product(b), self.inline_product(a)) {
-            (Some(product), _) if subtract => ("negated_multiply_add", product, a),
-            (Some(product), _) => ("multiply_add", product, a),
-            (None, Some(product)) if subtract => ("multiply_sub", product, b),
-            (None, Some(product)) => ("multiply_add", product, b),
-            (None, None) => return None,
+        let (function, operands) = match (self.inline_product(b), self.inline_product(a)) {
+            (Some((x, y)), _) => {
+                (if subtract { "minus_product" } else { "plus_product" }, [a, x, y])
+            }
+            (None, Some((x, y))) if self.is_atom(b) => {
+                (if subtract { "product_minus" } else { "product_plus" }, [x, y, b])
+            }
+            _ => return None,
         };
         self.counts.mul += 1;
-        let x = self.expression(x, Precedence::Sum).0;
-        let y = self.expression(y, Precedence::Sum).0;
-        let c = self.expression(c, Precedence::Sum).0;
-        Some((format!("{scalar}::{function}({x}, {y}, {c})"), Precedence::Atom))
+        let [first, second, third] = operands.map(|id| self.expression(id, Precedence::Sum).0);
+        Some((format!("{scalar}::{function}({first}, {second}, {third})"), Precedence::Atom))
+    }
+
+    /// Whether `id` is written without an operation: a name, an input, a
+    /// constant, a sine or cosine.
+    fn is_atom(&self, id: NodeId) -> bool {
+        matches!(self.names.get(id as usize), Some(Some(_)))
+            || matches!(
+                self.graph.node(id),
+                Node::Constant(_) | Node::Variable(..) | Node::Sin(_) | Node::Cos(_)
+            )
     }
 
     /// The factors of `id` when it is a product written inline, not bound
@@ -399,7 +412,7 @@ impl Writer<'_> {
                 Node::Add(a, b) | Node::Sub(a, b) => {
                     self.counts.add += 1;
                     let subtract = matches!(self.graph.node(id), Node::Sub(..));
-                    if let Some(fused) = self.multiply_add(a, b, subtract) {
+                    if let Some(fused) = self.fused_product(a, b, subtract) {
                         fused
                     } else {
                         let op = if subtract { "-" } else { "+" };

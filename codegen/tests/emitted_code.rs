@@ -52,10 +52,12 @@ fn written_operations(code: &str) -> (usize, usize, usize, usize) {
         |pattern: &str| body.iter().map(|line| line.matches(pattern).count()).sum::<usize>();
     // `sign(x)` is the difference of two comparisons: `__private::sign(x)`
     // in `f64` code, `x.sign()` in code generic over the number type.
-    // `S::multiply_add(x, y, c)` is `x * y + c`: a product and a sum, as are
-    // `multiply_sub` and `negated_multiply_add`.
-    let fused =
-        count("::multiply_add(") + count("::multiply_sub(") + count("::negated_multiply_add(");
+    // `S::plus_product(a, x, y)` is `a + x * y`: a sum and a product, as
+    // are `minus_product`, `product_plus` and `product_minus`.
+    let fused = ["plus_product(", "minus_product(", "product_plus(", "product_minus("]
+        .iter()
+        .map(|f| count(&format!("::{f}")))
+        .sum::<usize>();
     let additions =
         count(" + ") + count(" - ") + count("__private::sign(") + count(".sign()") + fused;
     let mut angles = count("__private::sin_cos(") + count("S::sin_cos(");

@@ -13,6 +13,7 @@
 //! result is bit for bit what the scalar type gives for that state
 //! (`robodyn::batch`'s guarantee rests on this).
 
+use crate::trig_ops::TrigOps;
 use crate::{Real, Scalar};
 use core::fmt;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
@@ -22,7 +23,8 @@ use num_traits::{One, Zero};
 macro_rules! lanes {
     (
         $(#[$doc:meta])*
-        $name:ident($simd:ty), $scalar:ty, $lanes:literal, $short_path:path, $slow_lanes:path
+        $name:ident($simd:ty), $scalar:ty, $lanes:literal, $short_path:path, $slow_lanes:path,
+        fuses: $fuses:expr
     ) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Default, PartialEq)]
@@ -174,22 +176,44 @@ macro_rules! lanes {
             type Lane = $scalar;
             const LANES: usize = $lanes;
 
-            /// The lanes' [`TrigOps::mul_add`](crate::trig_ops::TrigOps::mul_add)
-            /// (and `mul_sub`, `neg_mul_add` below): fused for `F32x8` where
-            /// `f32` fuses, never for `F64x4`.
+            /// Where `$fuses` (`F32x8`: where `f32` fuses, with the
+            /// same [`TrigOps`] operation as `f32`), fused; otherwise (always
+            /// for `F64x4`) the two operations as [`Real`] writes them. The
+            /// same for the three below.
             #[inline(always)]
-            fn multiply_add(self, a: Self, b: Self) -> Self {
-                $name(crate::trig_ops::TrigOps::mul_add(self.0, a.0, b.0))
+            fn plus_product(self, x: Self, y: Self) -> Self {
+                if $fuses {
+                    $name(TrigOps::mul_add(x.0, y.0, self.0))
+                } else {
+                    self + x * y
+                }
             }
 
             #[inline(always)]
-            fn multiply_sub(self, a: Self, b: Self) -> Self {
-                $name(crate::trig_ops::TrigOps::mul_sub(self.0, a.0, b.0))
+            fn minus_product(self, x: Self, y: Self) -> Self {
+                if $fuses {
+                    $name(TrigOps::neg_mul_add(x.0, y.0, self.0))
+                } else {
+                    self - x * y
+                }
             }
 
             #[inline(always)]
-            fn negated_multiply_add(self, a: Self, b: Self) -> Self {
-                $name(crate::trig_ops::TrigOps::neg_mul_add(self.0, a.0, b.0))
+            fn product_plus(self, y: Self, c: Self) -> Self {
+                if $fuses {
+                    $name(TrigOps::mul_add(self.0, y.0, c.0))
+                } else {
+                    self * y + c
+                }
+            }
+
+            #[inline(always)]
+            fn product_minus(self, y: Self, c: Self) -> Self {
+                if $fuses {
+                    $name(TrigOps::mul_sub(self.0, y.0, c.0))
+                } else {
+                    self * y - c
+                }
             }
 
             #[inline(always)]
@@ -400,7 +424,7 @@ macro_rules! lanes {
 lanes! {
     /// Four `f64` states in one value.
     F64x4(wide::f64x4), f64, 4, crate::trig::short_path,
-    crate::trig::slow_lanes_4
+    crate::trig::slow_lanes_4, fuses: false
 }
 
 impl F64x4 {
@@ -438,7 +462,7 @@ impl F64x4 {
 lanes! {
     /// Eight `f32` states in one value.
     F32x8(wide::f32x8), f32, 8, crate::trig_f32::short_path,
-    crate::trig_f32::slow_lanes_n
+    crate::trig_f32::slow_lanes_n, fuses: crate::trig_ops::FUSED_F32
 }
 
 #[cfg(test)]

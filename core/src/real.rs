@@ -3,6 +3,7 @@
 //! [`crate::lanes`]), as opposed to the symbolic scalar that codegen traces
 //! the same algorithms on.
 
+use crate::trig_ops::TrigOps;
 use crate::Scalar;
 use nalgebra::SMatrix;
 
@@ -54,28 +55,35 @@ pub trait Real: Scalar + Default + Send + Sync {
         }
     }
 
-    /// `self * a + b`, which generated code writes for a product that feeds
-    /// a sum: rounded once (fused) for `f32` and [`crate::lanes::F32x8`]
-    /// where the target has FMA ([`crate::trig_ops::FUSED_F32`]), and
-    /// otherwise rounded after the product and after the sum, as the two
-    /// operations are: always for `f64` and [`crate::lanes::F64x4`], whose
-    /// results are those of every build. (Not std's `f32::mul_add`, which
-    /// always fuses.)
+    /// `self + x * y`, which generated code writes for a product that feeds
+    /// a sum (with [`Real::minus_product`], [`Real::product_plus`] and
+    /// [`Real::product_minus`] for the other places of the product and
+    /// sign): rounded once (fused) for `f32` and [`crate::lanes::F32x8`]
+    /// where the target has FMA ([`crate::trig_ops::FUSED_F32`]); otherwise
+    /// the product and the sum as written here, each rounded: always for
+    /// `f64` and [`crate::lanes::F64x4`], whose results and machine code
+    /// are those of the two operations in every build.
     #[inline(always)]
-    fn multiply_add(self, a: Self, b: Self) -> Self {
-        self * a + b
+    fn plus_product(self, x: Self, y: Self) -> Self {
+        self + x * y
     }
 
-    /// `self * a - b`, fused as [`Real::multiply_add`] is.
+    /// `self - x * y`, fused as [`Real::plus_product`] is.
     #[inline(always)]
-    fn multiply_sub(self, a: Self, b: Self) -> Self {
-        self * a - b
+    fn minus_product(self, x: Self, y: Self) -> Self {
+        self - x * y
     }
 
-    /// `b - self * a`, fused as [`Real::multiply_add`] is.
+    /// `self * y + c`, fused as [`Real::plus_product`] is.
     #[inline(always)]
-    fn negated_multiply_add(self, a: Self, b: Self) -> Self {
-        b - self * a
+    fn product_plus(self, y: Self, c: Self) -> Self {
+        self * y + c
+    }
+
+    /// `self * y - c`, fused as [`Real::plus_product`] is.
+    #[inline(always)]
+    fn product_minus(self, y: Self, c: Self) -> Self {
+        self * y - c
     }
 
     /// `(sin, cos)` of `N` values at once (each lane as
@@ -195,20 +203,27 @@ impl Real for f32 {
 
     single_lane!();
 
-    /// Fused where the target has FMA ([`crate::trig_ops::FUSED_F32`]).
+    /// Fused where `f32` fuses ([`crate::trig_ops::FUSED_F32`]), with the
+    /// same [`TrigOps`] operations as [`crate::lanes::F32x8`]; the same for
+    /// the three below.
     #[inline(always)]
-    fn multiply_add(self, a: Self, b: Self) -> Self {
-        crate::trig_ops::TrigOps::mul_add(self, a, b)
+    fn plus_product(self, x: Self, y: Self) -> Self {
+        TrigOps::mul_add(x, y, self)
     }
 
     #[inline(always)]
-    fn multiply_sub(self, a: Self, b: Self) -> Self {
-        crate::trig_ops::TrigOps::mul_sub(self, a, b)
+    fn minus_product(self, x: Self, y: Self) -> Self {
+        TrigOps::neg_mul_add(x, y, self)
     }
 
     #[inline(always)]
-    fn negated_multiply_add(self, a: Self, b: Self) -> Self {
-        crate::trig_ops::TrigOps::neg_mul_add(self, a, b)
+    fn product_plus(self, y: Self, c: Self) -> Self {
+        TrigOps::mul_add(self, y, c)
+    }
+
+    #[inline(always)]
+    fn product_minus(self, y: Self, c: Self) -> Self {
+        TrigOps::mul_sub(self, y, c)
     }
 
     #[inline(always)]
