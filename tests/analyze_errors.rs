@@ -306,7 +306,8 @@ fn results_too_large_for_f64_are_errors_at_the_load_naming_the_quantity_and_the_
         + "loads:\n  - {name: unloaded}\n  - {name: a planet, payload: {mass: 1e306}}\n";
     let e = error_of("overflow", &text);
     // At the load: its line, and the column of its `{`.
-    let line = text.lines().position(|l| l.contains("a planet")).unwrap() + 1;
+    let line =
+        text.lines().position(|l| l.contains("a planet")).expect("the scenario has its load") + 1;
     assert!(e.starts_with(&format!("{line}:5: the ")), "{e}");
     assert!(e.contains("of joint ") && e.contains("under load `a planet` is not finite"), "{e}");
     assert!(e.contains("too large for f64"), "{e}");
@@ -314,7 +315,8 @@ fn results_too_large_for_f64_are_errors_at_the_load_naming_the_quantity_and_the_
     let text = scenario(GOOD)
         + "loads:\n  - {name: unloaded}\n  - name: a twist\n    tool_moment: [0, 0, 1e308]\n";
     let e = error_of("overflow_moment", &text);
-    let line = text.lines().position(|l| l.contains("a twist")).unwrap() + 1;
+    let line =
+        text.lines().position(|l| l.contains("a twist")).expect("the scenario has its load") + 1;
     assert!(e.starts_with(&format!("{line}:5: the ")), "{e}");
     assert!(e.contains("under load `a twist` is not finite"), "{e}");
 }

@@ -81,7 +81,7 @@ struct Noting<'a, P> {
 
 impl<'a, P> Noting<'a, P> {
     fn note(&self, times: &[f64]) {
-        let mut seen = self.seen.lock().unwrap();
+        let mut seen = self.seen.lock().expect("no sampler thread panicked holding the notes");
         seen.extend(times.iter().map(|t| (*t, thread::current().id())));
     }
 }
@@ -110,7 +110,7 @@ impl<P: ResumableSampler<6>> ResumableSampler<6> for Noting<'_, P> {}
 
 /// How many times each sample time was sampled, and on which threads.
 fn sampled_times(seen: &Mutex<Vec<(f64, ThreadId)>>) -> Vec<(f64, Vec<ThreadId>)> {
-    let mut seen = seen.lock().unwrap().clone();
+    let mut seen = seen.lock().expect("no sampler thread panicked holding the notes").clone();
     seen.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut times: Vec<(f64, Vec<ThreadId>)> = Vec::new();
     for (t, id) in seen {
@@ -125,7 +125,7 @@ fn sampled_times(seen: &Mutex<Vec<(f64, ThreadId)>>) -> Vec<(f64, Vec<ThreadId>)
 #[test]
 fn the_scenario_on_threads_is_the_scenario_on_one_bit_for_bit() {
     let arm = seed_scenario_arm();
-    let ik = SphericalWristIk::new(&arm.kinematics).unwrap();
+    let ik = SphericalWristIk::new(&arm.kinematics).expect("the seed arm has a spherical wrist");
     let line = scenario_line();
     let start = elbow_down_start(&ik, &line.sample(0.0).pose());
     let all = loads();
@@ -186,7 +186,7 @@ fn part_starts<P: ResumableSampler<6>>(
 #[test]
 fn each_later_part_is_sampled_once_on_its_own_thread() {
     let arm = seed_scenario_arm();
-    let ik = SphericalWristIk::new(&arm.kinematics).unwrap();
+    let ik = SphericalWristIk::new(&arm.kinematics).expect("the seed arm has a spherical wrist");
     let line = scenario_line();
     let start = elbow_down_start(&ik, &line.sample(0.0).pose());
     let path = LineSampler::new(&line, &ik, &start);
@@ -235,14 +235,14 @@ fn a_part_whose_start_was_guessed_wrong_is_run_again_on_the_calling_thread() {
     let arm = seed_scenario_arm();
     let q0 = SVector::<f64, 6>::new(0.1, 0.5, -0.5, 0.0, 0.3, 0.0);
     let q1 = SVector::<f64, 6>::new(1.0, -0.2, 0.4, 0.8, -0.3, 2.0);
-    let path = JointQuintic::rest_to_rest(&q0, &q1, 2.0).unwrap();
+    let path = JointQuintic::rest_to_rest(&q0, &q1, 2.0).expect("a valid joint path");
     let drifting = Drifting { inner: JointPathSampler::new(&path, &arm.kinematics), before: 0.0 };
-    let (one, _) = outcome(&arm, drifting, &loads(), 2001, None);
+    let (one, one_end) = outcome(&arm, drifting, &loads(), 2001, None);
     let seen = Mutex::new(Vec::new());
     let noting = Noting { inner: drifting, seen: &seen };
     let (parallel, after) = outcome(&arm, noting, &loads(), 2001, Some(2));
     assert!(parallel == one);
-    assert_eq!(after.inner.before.to_bits(), one_after(&arm, drifting).to_bits());
+    assert_eq!(after.inner.before.to_bits(), one_end.before.to_bits());
     // The later part was sampled twice: on its thread (wrong), then here.
     let here = thread::current().id();
     let times = sampled_times(&seen);
@@ -253,11 +253,6 @@ fn a_part_whose_start_was_guessed_wrong_is_run_again_on_the_calling_thread() {
         assert_eq!(ids.len(), 2, "sample {k} at t = {t}");
         assert_eq!(ids.iter().filter(|id| **id == here).count(), 1, "sample {k} at t = {t}");
     }
-}
-
-/// Where `Drifting` ends after one thread's analysis.
-fn one_after<P: ResumableSampler<6>>(arm: &Arm<6>, drifting: Drifting<P>) -> f64 {
-    outcome(arm, drifting, &loads(), 2001, None).1.before
 }
 
 /// A joint path that fails from time `from` on (a stand-in for an
@@ -292,7 +287,7 @@ impl<P: ResumableSampler<6>> ResumableSampler<6> for FailingFrom<P> {}
 fn a_failing_sample_stops_the_threads_where_it_stops_one() {
     let arm = seed_scenario_arm();
     let q1 = SVector::<f64, 6>::new(1.0, -0.2, 0.4, 0.8, -0.3, 2.0);
-    let path = JointQuintic::rest_to_rest(&SVector::zeros(), &q1, 1.0).unwrap();
+    let path = JointQuintic::rest_to_rest(&SVector::zeros(), &q1, 1.0).expect("a valid joint path");
     let inner = JointPathSampler::new(&path, &arm.kinematics);
     // Failing in the first part, on the sample before a later part (so
     // that the part's guess fails too), on a part's first sample, within a
@@ -318,7 +313,7 @@ fn a_failing_sample_stops_the_threads_where_it_stops_one() {
 fn a_nan_torque_stops_the_threads_at_the_first_sample_as_it_stops_one() {
     let arm = seed_scenario_arm();
     let q1 = SVector::<f64, 6>::new(1.0, -0.2, 0.4, 0.8, -0.3, 2.0);
-    let path = JointQuintic::rest_to_rest(&SVector::zeros(), &q1, 1.0).unwrap();
+    let path = JointQuintic::rest_to_rest(&SVector::zeros(), &q1, 1.0).expect("a valid joint path");
     let sampler = JointPathSampler::new(&path, &arm.kinematics);
     let loads = [Load::NONE, Load::point_mass(f64::NAN)];
     let (one, _) = outcome(&arm, sampler, &loads, 2001, None);

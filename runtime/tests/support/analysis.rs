@@ -245,5 +245,5 @@ pub fn scenario_line() -> CartesianLine {
         down,
         ProfileSpec::TwoSegmentQuintic { duration: 7.29, peak_speed: 0.27 },
     )
-    .unwrap()
+    .expect("the paper's line is a valid line")
 }
