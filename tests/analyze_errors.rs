@@ -300,23 +300,33 @@ fn a_scenario_file_too_large_names_the_limit() {
 }
 
 #[test]
-fn results_too_large_for_f64_are_errors_at_the_load_naming_the_quantity_and_the_joint() {
-    // A finite payload so heavy that the torques overflow.
+fn load_values_beyond_the_bound_are_errors_at_the_value() {
+    // A payload so heavy that the torques would overflow f64, and a moment
+    // the wrench takes in, finite but as large: each refused where it is
+    // written, before any torque is computed.
+    let column_of = |text: &str, line: usize, needle: &str| {
+        let l = text.lines().nth(line - 1).expect("the line");
+        l.find(needle).expect("the value on its line") + 1
+    };
     let text = scenario(GOOD)
         + "loads:\n  - {name: unloaded}\n  - {name: a planet, payload: {mass: 1e306}}\n";
     let e = error_of("overflow", &text);
-    // At the load: its line, and the column of its `{`.
-    let line =
-        text.lines().position(|l| l.contains("a planet")).expect("the scenario has its load") + 1;
-    assert!(e.starts_with(&format!("{line}:5: the ")), "{e}");
-    assert!(e.contains("of joint ") && e.contains("under load `a planet` is not finite"), "{e}");
-    assert!(e.contains("too large for f64"), "{e}");
-    // A moment the wrench takes in, finite but too large, the same way.
+    let line = text.lines().position(|l| l.contains("a planet")).expect("the load") + 1;
+    let at = format!("{line}:{}: ", column_of(&text, line, "1e306"));
+    assert!(e.starts_with(&at), "{e}");
+    assert!(e.contains("loads[1].payload.mass = 1e306 kg is beyond ±1e9 kg"), "{e}");
     let text = scenario(GOOD)
         + "loads:\n  - {name: unloaded}\n  - name: a twist\n    tool_moment: [0, 0, 1e308]\n";
     let e = error_of("overflow_moment", &text);
-    let line =
-        text.lines().position(|l| l.contains("a twist")).expect("the scenario has its load") + 1;
-    assert!(e.starts_with(&format!("{line}:5: the ")), "{e}");
-    assert!(e.contains("under load `a twist` is not finite"), "{e}");
+    let line = text.lines().position(|l| l.contains("tool_moment")).expect("the moment") + 1;
+    let at = format!("{line}:{}: ", column_of(&text, line, "1e308"));
+    assert!(e.starts_with(&at), "{e}");
+    assert!(e.contains("loads[1].tool_moment[2] = 1e308 is beyond ±1e9"), "{e}");
+    // At the bound itself, a scenario that runs.
+    let text = scenario(GOOD)
+        + "loads:\n  - {name: unloaded}\n  - name: a push\n    tool_force: [0, 0, 1e9]\n";
+    let dir = temp_dir("at_the_bound");
+    let path = write(&dir, "scenario.yaml", &text);
+    let out = run(&["analyze", path.to_str().expect("utf-8")]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 }

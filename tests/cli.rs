@@ -353,21 +353,34 @@ fn generate_refuses_a_robot_whose_mass_matrix_is_singular() {
     let (code, out, err) = robodyn(&["generate", path.to_str().expect("utf-8")]);
     assert_eq!(code, 0, "{err}");
     assert!(!out.contains("NaN") && !out.contains("inf"), "{out}");
-    // A centre of mass so far out that M overflows: no joint is to blame.
+    // A centre of mass beyond the bound on a robot's values: refused where
+    // it is written (before the bound, `check` passed it and warned that M
+    // was not finite).
+    let line = "  - {a: 0.1, link: {mass: 1, com: [1e160, 0, 0]}}";
+    let path = temp_file("huge.yaml", &format!("name: huge\njoints:\n{line}\n"));
+    let (code, _, err) = robodyn(&["check", path.to_str().expect("utf-8")]);
+    assert_eq!(code, 1);
+    let at = format!("huge.yaml:3:{}: ", line.find("1e160").expect("the value") + 1);
+    assert!(err.contains(&at), "{err}");
+    assert!(err.contains("joints[0].link.com[0] = 1e160 m is beyond ±1e9 m"), "{err}");
+    // Within the bound, a joint that moves some inertia, but too little
+    // beside the first joint's for f64 to keep in their sums: said so, not
+    // "no mass", and not that `generate` refuses it (its constants are
+    // finite: it generates).
     let path = temp_file(
-        "huge.yaml",
-        "name: huge\njoints:\n  - {a: 0.1, link: {mass: 1, com: [1e160, 0, 0]}}\n",
+        "lopsided.yaml",
+        "name: lopsided\njoints:\n  - {a: 1e9, link: {mass: 1e9, com: [-5e8, 0, 0]}}\n  - {a: \
+         0.1, link: {mass: 0.001, com: [-0.05, 0, 0]}}\n",
     );
     let (code, out, _) = robodyn(&["check", path.to_str().expect("utf-8")]);
     assert_eq!(code, 0);
-    assert!(out.contains("the mass matrix at q = 0 is not finite"), "{out}");
-    assert!(!out.contains("moves no mass"), "{out}");
-    let (code, _, err) = robodyn(&["generate", path.to_str().expect("utf-8")]);
-    assert_eq!(code, 1);
-    assert!(
-        err.contains("huge.yaml: cannot generate `") && err.contains("too large for f64"),
-        "{err}"
-    );
+    let negligible = "joint 2 (joint2) moves an inertia less than 1e-12 of the largest joint's";
+    assert!(out.contains("the mass matrix is as good as singular at q = 0"), "{out}");
+    assert!(out.contains(negligible) && out.contains("a wrong unit"), "{out}");
+    assert!(!out.contains("moves no mass") && !out.contains("refuse"), "{out}");
+    let (code, out, err) = robodyn(&["generate", path.to_str().expect("utf-8")]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!out.contains("NaN") && !out.contains("inf"), "{out}");
 }
 
 #[test]
@@ -459,16 +472,18 @@ fn robots_beyond_the_joint_limits_are_refused_at_once() {
 
 #[test]
 fn convert_refuses_a_urdf_it_could_not_read_back() {
-    // A link 1e308 m long: its inertia about the joint overflows to NaN.
+    // A link of 1e9 kg whose centre of mass is 1e9 m out: its inertia about
+    // the joint (1e27 kg·m²) holds that about the centre of mass (1 kg·m²)
+    // to no digit, and URDF wants the latter back.
     let path = temp_file(
-        "huge_a.yaml",
-        "name: huge_a\njoints:\n  - {a: 1e308, link: {mass: 1, com: [0.05, 0, 0]}}\n",
+        "far_out.yaml",
+        "name: far_out\njoints:\n  - {a: 0.1, link: {mass: 1e9, com: [1e9, 0, 0], inertia: \
+         {xx: 1, yy: 1, zz: 1}}}\n",
     );
     let (code, out, err) = robodyn(&["convert", path.to_str().expect("utf-8"), "--to", "urdf"]);
     assert_eq!(code, 1);
     assert!(out.is_empty(), "{out}");
-    assert!(err.contains("huge_a.yaml: cannot be converted to URDF: "), "{err}");
-    assert!(err.contains("must be finite"), "{err}");
+    assert!(err.contains("far_out.yaml: cannot be converted to URDF: "), "{err}");
 }
 
 #[test]

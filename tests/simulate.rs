@@ -459,12 +459,13 @@ fn huge_and_tiny_numbers_in_errors_are_written_short() {
     assert!(e.contains("the step must be below 0.0000278 s"), "{e}");
     assert!(e.contains("the step times the natural frequency is 100, above"), "{e}");
     assert_no_non_finite_text(&e);
-    // A natural frequency of 1e308: `h w` in exponent form, not 306 digits.
+    // A natural frequency of 1e308 is beyond the bound on a scenario's
+    // values, and said so in exponent form, not with 309 digits.
     let e = fails(&run(&[
         "simulate",
         path_str(&scenario_file("stiffest", &seed_with("{natural_frequency: 1e308, step: 0.001}"))),
     ]));
-    assert!(e.contains("the step times the natural frequency is 1e305, above"), "{e}");
+    assert!(e.contains("simulation.natural_frequency = 1e308 is beyond ±1e9"), "{e}");
     assert_no_non_finite_text(&e);
 }
 

@@ -77,6 +77,21 @@ pub enum GenerateError {
         /// the joint that makes `M(q = 0)` singular, when one does
         singular_joint: Option<SingularJoint>,
     },
+    /// a function generic over the number type would need a constant that
+    /// `f32` cannot hold (beyond ±`f32::MAX`, 3.4e38): its `f32` results
+    /// would be infinite or NaN. A robot file's values, each within
+    /// ±[`MAX_MAGNITUDE`](robodyn_core::model::MAX_MAGNITUDE), keep clear
+    /// of it; a [`Robot`] built in code may not.
+    BeyondF32 {
+        /// the robot's name
+        robot: String,
+        /// its file, as named by the caller
+        source: String,
+        /// the function: `inverse_dynamics`, `mass_matrix`, ...
+        function: &'static str,
+        /// the first such constant, in the order the function needs them
+        constant: f64,
+    },
     /// more joints than [`MAX_GENERATED_JOINTS`]
     TooManyJoints {
         /// the robot's name
@@ -129,6 +144,14 @@ impl std::fmt::Display for GenerateError {
                     ),
                 }
             }
+            GenerateError::BeyondF32 { robot, source, function, constant } => write!(
+                f,
+                "{source}: cannot generate `{function}` of `{robot}`: it needs the constant {}, \
+                 beyond f32's range (±3.4e38), and the generated functions run on f32 too: \
+                 give the robot smaller values (a robot file keeps each within ±{:e})",
+                robodyn_core::readable::Readable(*constant),
+                robodyn_core::model::MAX_MAGNITUDE
+            ),
             GenerateError::TooManyJoints { robot, source, joints } => write!(
                 f,
                 "{source}: `{robot}` has {joints} joints; robodyn generates code for at most \
@@ -219,6 +242,16 @@ impl GeneratedRobot {
                         source: source.to_string(),
                         function: spec.name,
                         singular_joint,
+                    });
+                }
+                let generic = spec.trait_.scalar().is_some();
+                let beyond_f32 = reachable_constants(&traced).find(|c| (*c as f32).is_infinite());
+                if let (true, Some(constant)) = (generic, beyond_f32) {
+                    return Err(GenerateError::BeyondF32 {
+                        robot: robot.name.clone(),
+                        source: source.to_string(),
+                        function: spec.name,
+                        constant,
                     });
                 }
                 Ok(emit_function(spec, &traced, &context))
@@ -340,10 +373,16 @@ impl Context<'_> {
 /// Whether an output of `traced` needs a constant that is not a finite
 /// number (which has no Rust literal, and would make every result NaN).
 fn has_non_finite_constant(traced: &Traced) -> bool {
+    reachable_constants(traced).any(|c| !c.is_finite())
+}
+
+/// The constants the outputs of `traced` need, in graph order.
+fn reachable_constants(traced: &Traced) -> impl Iterator<Item = f64> + '_ {
     let usage = usage::Usage::of(&traced.graph, &traced.outputs);
-    traced.graph.nodes().iter().zip(&usage.reachable).any(|(node, &reachable)| {
-        reachable
-            && matches!(node, expr::Node::Constant(bits) if !f64::from_bits(*bits).is_finite())
+    let nodes = traced.graph.nodes().iter().zip(usage.reachable);
+    nodes.filter_map(|(node, reachable)| match node {
+        expr::Node::Constant(bits) if reachable => Some(f64::from_bits(*bits)),
+        _ => None,
     })
 }
 

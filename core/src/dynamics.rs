@@ -362,10 +362,12 @@ impl DynamicNewtonEuler {
     /// the first) that is not positive relative to `M`'s largest diagonal
     /// entry. That joint's pivot is its inertia with the joints after it
     /// free: zero when it moves no mass and no motor inertia at all (its
-    /// own diagonal entry is zero too), or when the joints after it can
-    /// move back whatever it moves (a later joint on its axis with nothing
-    /// massive between them). Forward dynamics and `M⁻¹` do not exist for
-    /// such a robot.
+    /// own diagonal entry is zero too), too small beside the largest to
+    /// survive in `f64` (its diagonal entry positive but `1e-12` of the
+    /// largest or less), or zero when the joints after it can move back
+    /// whatever it moves (a later joint on its axis with nothing massive
+    /// between them). Forward dynamics and `M⁻¹` do not exist for such a
+    /// robot.
     pub fn mass_matrix_defect(&self) -> Option<MassMatrixDefect> {
         let n = self.dof();
         let mut mass = self.mass_matrix(&alloc::vec![0.0; n]).ok()?;
@@ -379,10 +381,13 @@ impl DynamicNewtonEuler {
         crate::ldlt::factor(&mut mass, n, &mut alloc::vec![0.0; n]);
         // (The pivots after it are not numbers.)
         let joint = (0..n).rev().find(|&j| mass.get(j * n + j).is_none_or(|&d| negligible(d)))?;
-        Some(if diagonal.get(joint).is_none_or(|&d| negligible(d)) {
-            MassMatrixDefect::NoInertia { joint }
-        } else {
-            MassMatrixDefect::Redundant { joint }
+        Some(match diagonal.get(joint) {
+            Some(&d) if !negligible(d) => MassMatrixDefect::Redundant { joint },
+            // Some inertia, but beside the largest joint's f64 keeps none
+            // of it through the factorisation: a wrong unit somewhere, as
+            // often as not (a mass in g, a length in mm).
+            Some(&d) if d > 0.0 => MassMatrixDefect::Negligible { joint },
+            _ => MassMatrixDefect::NoInertia { joint },
         })
     }
 
@@ -404,6 +409,13 @@ pub enum MassMatrixDefect {
         /// the joint, 0-based
         joint: usize,
     },
+    /// joint `joint` (0-based) moves some inertia, but less than `1e-12`
+    /// of the largest diagonal entry of `M`: beside the other joints' that
+    /// is none in `f64`
+    Negligible {
+        /// the joint, 0-based
+        joint: usize,
+    },
     /// joint `joint` (0-based) moves mass, but the joints after it can move
     /// all of it back: moving it and them together can leave every body and
     /// motor at rest (a later joint on its axis, nothing massive between
@@ -419,9 +431,9 @@ impl MassMatrixDefect {
     /// The joint to blame (0-based), if one is.
     pub fn joint(&self) -> Option<usize> {
         match *self {
-            MassMatrixDefect::NoInertia { joint } | MassMatrixDefect::Redundant { joint } => {
-                Some(joint)
-            }
+            MassMatrixDefect::NoInertia { joint }
+            | MassMatrixDefect::Negligible { joint }
+            | MassMatrixDefect::Redundant { joint } => Some(joint),
             MassMatrixDefect::NotFinite => None,
         }
     }
@@ -432,6 +444,10 @@ impl MassMatrixDefect {
     pub fn what_the_joint_does(&self) -> &'static str {
         match self {
             MassMatrixDefect::NoInertia { .. } => "moves no mass and no motor inertia",
+            MassMatrixDefect::Negligible { .. } => {
+                "moves an inertia less than 1e-12 of the largest joint's, which f64 cannot tell \
+                 from none beside it"
+            }
             MassMatrixDefect::Redundant { .. } => {
                 "moves only what the joints after it can move back (a later joint on its axis, \
                  nothing massive between them)"
@@ -445,6 +461,10 @@ impl MassMatrixDefect {
         match self {
             MassMatrixDefect::NoInertia { .. } => {
                 "give that joint's link a mass or its motor an inertia"
+            }
+            MassMatrixDefect::Negligible { .. } => {
+                "check the robot's values for a wrong unit (a mass in g, a length in mm), or give \
+                 that joint more inertia"
             }
             MassMatrixDefect::Redundant { .. } => {
                 "give that joint's motor an inertia, or its link a mass or inertia that its \

@@ -34,6 +34,18 @@ pub enum Convention {
 /// its whole turns.
 pub const MAX_JOINT_VALUE: f64 = 1e6;
 
+/// The largest magnitude, in SI units (kg, m, kg·m², m/s², N·m·s/rad, s,
+/// N, ...), of a number in a robot file or a scenario, except angles (within
+/// [`MAX_JOINT_VALUE`]) and a URDF's `<limit>`, which is only compared with.
+///
+/// No machine's part comes near it (the heaviest cranes lift `2e7` kg), and
+/// it keeps what the dynamics multiply out of a robot's values inside the
+/// range of `f32` (`3.4e38`), which generated code runs on too: the
+/// inertia of a `1e9` kg link `1e9` m from the axis is `1e27` kg·m², and
+/// over 1,000 joints `1e36`. Without it a mass of `1e39` kg loads, and every
+/// `f32` result of the generated code is infinite or NaN.
+pub const MAX_MAGNITUDE: f64 = 1e9;
+
 /// How a joint moves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum JointType {

@@ -811,23 +811,38 @@ fn alias_bomb_is_rejected() {
 }
 
 #[test]
-fn masses_whose_sum_overflows_are_refused_where_it_runs_over() {
-    // Each mass is finite; the second joint's, or the payload's, makes the
-    // total infinite.
-    let two = "name: r\njoints:\n  - {link: {mass: 1e308}}\n  - {link: {mass: 1e308}}\n";
-    let e = reject(
-        two,
-        4,
-        5,
-        "joints[1].link.mass = 1e308 kg makes the robot's total mass overflow f64",
+fn values_beyond_the_bound_are_refused_at_the_value() {
+    // Each at its line and column, in its SI unit, whatever unit it is
+    // written in, in every kind of field: a mass, a length (from mm), a
+    // number with no unit, an integer written in hex, a velocity limit.
+    let at = |body: &str, needle: &str, fragment: &str| {
+        let text = joint(body);
+        let column = text.lines().nth(2).and_then(|l| l.find(needle)).expect("the value") + 1;
+        reject(&text, 3, column, fragment)
+    };
+    let e = at("link: {mass: 1e308}", "1e308", "joints[0].link.mass = 1e308 kg is beyond ±1e9 kg");
+    assert!(e.message().contains("inside f32's range"), "{e}");
+    at("link: {mass: 1.5e9}", "1.5e9", "joints[0].link.mass = 1500000000 kg is beyond ±1e9 kg");
+    at("d: 2e12 mm", "2e12", "joints[0].d = 2000000000 m is beyond ±1e9 m");
+    at("link: {mass: 1, com: [0, -1e160, 0]}", "-1e160", "joints[0].link.com[1] = -1e160 m");
+    at("motor: {inertia: 1, gear_ratio: 0x1000000000}", "0x", "gear_ratio = 68719476736 is beyond");
+    at("link: {mass: 1, inertia: {xx: 2e9, yy: 2e9, zz: 2e9}}", "2e9", "inertia.xx = 2000000000");
+    at(
+        "limits: {velocity: 1e10}",
+        "1e10",
+        "joints[0].limits.velocity = 10000000000 is beyond ±1e9",
     );
-    assert!(!e.to_string().contains("inf"), "{e}");
-    let payload = "name: r\njoints:\n  - {link: {mass: 1.5e308}}\npayload: {mass: 1e308}\n";
-    reject(payload, 4, 10, "payload.mass = 1e308 kg makes the robot's total mass overflow f64");
-    // Up to the largest finite sum, a robot.
-    let largest = format!("name: r\njoints:\n  - {{link: {{mass: {:e}}}}}\n", f64::MAX);
-    let robot = Robot::from_yaml_str(&largest, "arm.yaml").expect("finite total mass");
-    assert_eq!(robot.total_mass(), f64::MAX);
+    reject("name: r\ngravity: [0, 0, -1e10]\njoints: [{}]\n", 2, 17, "gravity[2] = -10000000000");
+    // An angle keeps its own, tighter bound and message.
+    at("alpha: 1e308", "1e308", "joints[0].alpha = 1e308 rad is beyond ±1000000 rad");
+    // At the bound, and a revolute joint's position limits (angles, only
+    // compared with), a robot.
+    let text = joint(
+        "{a: 1e9, d: -1e9, link: {mass: 1e9, com: [-1e9, 0, 0]}, limits: {position: [-1e300, \
+         1e300], effort: 1e9}}",
+    );
+    let robot = Robot::from_yaml_str(&text, "arm.yaml").expect("within the bound");
+    assert_eq!((robot.joints[0].a, robot.joints[0].link.mass), (1e9, 1e9));
 }
 
 #[test]

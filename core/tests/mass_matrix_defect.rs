@@ -122,3 +122,24 @@ fn a_sound_arm_has_no_defect() {
     );
     assert_eq!(DynamicNewtonEuler::new(&r).mass_matrix_defect(), None);
 }
+
+#[test]
+fn a_joint_with_too_little_inertia_beside_the_others_is_negligible_not_massless() {
+    // Joint 2 moves 1 g, 5 cm out; joint 1 moves 1e9 kg, 5e8 m out (a wrong
+    // unit, as often as not): its pivot is lost to rounding beside joint 1's.
+    let arm = |first_mass: &str, reach: &str| {
+        robot(&format!(
+            "name: t\njoints:\n  - {{a: {reach}, link: {{mass: {first_mass}, com: [-0.5, 0, 0]}}}}\n  \
+             - {{a: 0.1, link: {{mass: 0.001, com: [-0.05, 0, 0]}}}}\n"
+        ))
+    };
+    let r = arm("1e9", "1e9");
+    let defect = DynamicNewtonEuler::new(&r).mass_matrix_defect();
+    assert_eq!(defect, Some(MassMatrixDefect::Negligible { joint: 1 }));
+    let (m, n) = mass_matrix(&r);
+    let diagonal = m[n + 1];
+    assert!(diagonal > 0.0 && diagonal <= 1e-12 * largest_diagonal(&m, n), "{m:?}");
+    assert!(defect.is_some_and(|d| d.what_the_joint_does().contains("less than 1e-12")));
+    // The same arm at sizes f64 keeps side by side: sound.
+    assert_eq!(DynamicNewtonEuler::new(&arm("1", "1")).mass_matrix_defect(), None);
+}

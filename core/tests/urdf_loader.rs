@@ -514,21 +514,38 @@ fn a_second_element_of_a_joint_is_refused_at_it() {
 }
 
 #[test]
-fn masses_whose_sum_overflows_are_refused_at_the_link_where_it_runs_over() {
-    // Each mass is finite; the upper arm's makes the total infinite.
-    let text = ARM
-        .replace(r#"<mass value="5"/>"#, r#"<mass value="1e308"/>"#)
-        .replace(r#"<mass value="2"/>"#, r#"<mass value="1e308"/>"#);
-    refused_at(
+fn values_beyond_the_bound_are_refused_at_the_value() {
+    let text = ARM.replace(r#"<mass value="2"/>"#, r#"<mass value="1e308"/>"#);
+    let beyond = "<mass value> = 1e308 is beyond ±1e9, the largest value";
+    refused_value(&text, r#"<mass value="1e308""#, "value", beyond);
+    let text = ARM.replace(r#"ixx="0.01" iyy="0.02""#, r#"ixx="2e9" iyy="0.02""#);
+    refused_value(&text, r#"ixx="2e9""#, "ixx", "<inertia ixx> = 2000000000 is beyond ±1e9");
+    let text = ARM.replace(r#"xyz="0.3 0 0""#, r#"xyz="0.3 -1e10 0""#);
+    refused_value(&text, r#"xyz="0.3 -1e10"#, "xyz", "<origin xyz> = -10000000000 is beyond ±1e9");
+    let text = ARM.replace(r#"damping="0.5""#, r#"damping="5e9""#);
+    refused_value(
         &text,
-        &none(),
-        r#"<link name="upper">"#,
-        0,
-        r#"the mass of link "upper" (1e308 kg) makes the robot's total mass overflow f64"#,
+        r#"damping="5e9""#,
+        "damping",
+        "<dynamics damping> = 5000000000 is beyond",
     );
-    // One such mass alone is a robot.
-    let one = ARM.replace(r#"<mass value="5"/>"#, r#"<mass value="1e308"/>"#);
-    assert!(load(&one, &none()).is_ok());
+    // An `rpy` angle keeps its tighter bound and message.
+    let text = ARM.replace(r#"rpy="1.57079632679 0 0""#, r#"rpy="1e308 0 0""#);
+    refused_value(
+        &text,
+        r#"rpy="1e308"#,
+        "rpy",
+        "<origin rpy> angle 1e308 rad is beyond ±1000000 rad",
+    );
+    // A `<limit>` is only compared with: URDFs write 1e16 for "none".
+    let text = ARM.replace(r#"effort="150" velocity="3.15""#, r#"effort="1e16" velocity="1e16""#);
+    let robot = load(&text, &none()).expect("a limit of 1e16 is no limit").robot;
+    assert_eq!(robot.joints[0].limits.effort, Some(1e16));
+    // At the bound, a robot (joint 1 carries the upper arm and the 1 kg
+    // flange fixed to it).
+    let text = ARM.replace(r#"<mass value="2"/>"#, r#"<mass value="1e9"/>"#);
+    let robot = load(&text, &none()).expect("within the bound").robot;
+    assert_eq!(robot.joints[0].link.mass, 1e9 + 1.0);
 }
 
 #[test]

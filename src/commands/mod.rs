@@ -9,7 +9,7 @@ use robodyn::kinematics::{Kinematics, ToolKinematics};
 use robodyn::loader::urdf::UrdfOptions;
 use robodyn::loader::yaml::first_joint_value_error;
 use robodyn::nalgebra::{SMatrix, SVector};
-use robodyn::{DynamicNewtonEuler, Dynamics, JointType, NewtonEuler, Robot};
+use robodyn::{DynamicNewtonEuler, Dynamics, JointType, MassMatrixDefect, NewtonEuler, Robot};
 use robodyn_codegen::stats::OpCounts;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
@@ -89,14 +89,21 @@ pub fn singular_mass_matrix(robot: &Robot) -> Option<String> {
         );
     };
     let name = robot.joint_names.get(joint).map_or("", String::as_str);
-    Some(format!(
-        "the mass matrix is singular at q = 0 (joint {} ({name}) {}), so forward dynamics \
-         and M⁻¹ do not exist (`eval` refuses them, `generate` and `#[robot_dynamics]` refuse \
-         the robot, `simulate` stops): {}",
-        joint + 1,
-        defect.what_the_joint_does(),
-        defect.remedy()
-    ))
+    let (number, does) = (joint + 1, defect.what_the_joint_does());
+    let state = match defect {
+        // Its pivot may still be exact (a tiny joint after a huge one): a
+        // robot file this lopsided has a wrong unit more often than not.
+        MassMatrixDefect::Negligible { .. } => format!(
+            "as good as singular at q = 0 (joint {number} ({name}) {does}): sums of its entries \
+             lose that joint's inertia to rounding"
+        ),
+        _ => format!(
+            "singular at q = 0 (joint {number} ({name}) {does}), so forward dynamics and M⁻¹ do \
+             not exist (`eval` refuses them, `generate` and `#[robot_dynamics]` refuse the robot, \
+             `simulate` stops)"
+        ),
+    };
+    Some(format!("the mass matrix is {state}: {}", defect.remedy()))
 }
 
 /// Where in `value` the first `null` is (`tau[1]`, `M[0][2]`), if any.

@@ -62,7 +62,9 @@
 //!
 //! From the format: unknown keys; missing required keys; no joints, or more
 //! than [`MAX_JOINTS`](crate::model::MAX_JOINTS); a number
-//! that is not finite (`.nan`, `1e999`, `"1/0"`, overflow); a unit of the wrong
+//! that is not finite (`.nan`, `1e999`, `"1/0"`, overflow), subnormal, or,
+//! but for an angle, beyond ±1e9 in SI units
+//! ([`MAX_MAGNITUDE`](crate::model::MAX_MAGNITUDE)); a unit of the wrong
 //! dimension; negative mass; an inertia (a link's or the payload's) that is
 //! not positive semi-definite or breaks a triangle inequality
 //! (`xx + yy >= zz` and its rotations, then the same for the principal
@@ -243,19 +245,6 @@ impl RobotFormat {
     }
 }
 
-/// The first of `masses` (each finite, with what names it) at which their
-/// running sum overflows `f64`, if one does: the robot's total mass, which
-/// every algorithm sums, must be finite. For both loaders.
-pub(crate) fn where_the_total_mass_overflows<T>(
-    masses: impl IntoIterator<Item = (f64, T)>,
-) -> Option<(f64, T)> {
-    let mut total = 0.0;
-    masses.into_iter().find(|(mass, _)| {
-        total += mass;
-        !f64::is_finite(total)
-    })
-}
-
 /// Why a finite `value` is no number for a robot or a scenario: `None`
 /// unless it is subnormal (not zero, below `f64::MIN_POSITIVE`, 2.2e-308),
 /// where `f64` keeps few digits and no product of it with a robot's other
@@ -267,6 +256,23 @@ pub fn subnormal_error(value: f64) -> Option<String> {
         format!(
             "{} is subnormal (below 2.2e-308, where f64 keeps few digits): write 0 or a larger \
              value",
+            crate::readable::Readable(value)
+        )
+    })
+}
+
+/// Why a finite, normal `value` (in SI units, `unit` its suffix in
+/// messages: `" kg"`, or `""` when the field says it) is no number for a
+/// robot or a scenario: `None` within ±[`MAX_MAGNITUDE`](crate::model::MAX_MAGNITUDE),
+/// else the rest of a sentence that names the value first. For both
+/// loaders and the scenario reader, beside [`subnormal_error`].
+pub fn magnitude_error(value: f64, unit: &str) -> Option<String> {
+    use crate::model::MAX_MAGNITUDE;
+    (value.abs() > MAX_MAGNITUDE).then(|| {
+        format!(
+            "{}{unit} is beyond ±{MAX_MAGNITUDE:e}{unit}, the largest value a robot or scenario \
+             file may give (in SI units; it keeps the dynamics' products of them inside f32's \
+             range)",
             crate::readable::Readable(value)
         )
     })

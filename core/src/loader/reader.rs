@@ -229,7 +229,7 @@ impl<'a> Reader<'a> {
                 }
                 if let Some(v) = radix_int(s) {
                     return if v.is_finite() {
-                        Ok(v)
+                        self.in_range(n, path, v, dim)
                     } else {
                         Err(self.err(
                             n,
@@ -247,12 +247,20 @@ impl<'a> Reader<'a> {
             }
         };
         let v = expr::eval(s, dim).map_err(|e| self.err(n, expr_message(path, s, dim, e)))?;
-        self.normal(n, path, v)
+        self.in_range(n, path, v, dim)
     }
 
-    /// `v` unless it is subnormal ([`super::subnormal_error`]), an error at `n`.
-    fn normal(&self, n: &Node, path: &str, v: f64) -> R<f64> {
-        match super::subnormal_error(v) {
+    /// `v` unless it is subnormal ([`super::subnormal_error`]) or, but for
+    /// an angle, beyond ±[`MAX_MAGNITUDE`](crate::model::MAX_MAGNITUDE)
+    /// ([`super::magnitude_error`]): an error at `n`. (An angle is bounded
+    /// by the field that reads it, tighter: `alpha`, `offset`, `rpy`,
+    /// a path's joint values.)
+    fn in_range(&self, n: &Node, path: &str, v: f64, dim: Dim) -> R<f64> {
+        let beyond = || match dim {
+            Dim::Angle => None,
+            _ => super::magnitude_error(v, dim.si()),
+        };
+        match super::subnormal_error(v).or_else(beyond) {
             Some(why) => Err(self.err(n, format!("{path} = {why}"))),
             None => Ok(v),
         }

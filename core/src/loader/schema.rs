@@ -213,21 +213,6 @@ impl Reader<'_> {
             Some(n) => self.link(n, "payload")?,
             None => Link::default(),
         };
-        // (The joint's index, `None` for the payload.)
-        let masses =
-            joints.iter().zip(items).enumerate().map(|(i, (j, n))| (j.link.mass, (n, Some(i))));
-        let payload_mass = f.get("payload").map(|n| (payload.mass, (n, None)));
-        if let Some((mass, (node, joint))) =
-            super::where_the_total_mass_overflows(masses.chain(payload_mass))
-        {
-            let path =
-                joint.map_or("payload.mass".to_owned(), |i| format!("joints[{i}].link.mass"));
-            return Err(self.err(
-                node,
-                format!("{path} = {} kg makes the robot's total mass overflow f64", num(mass)),
-            ));
-        }
-
         Ok(Robot {
             name: name.to_owned(),
             description,

@@ -36,17 +36,6 @@ impl<'a> Reader<'a, '_> {
         if links.is_empty() {
             return Err(self.err(root, "the robot has no <link>".to_owned()));
         }
-        let masses = links.iter().map(|l| (l.link.mass, l));
-        if let Some((mass, l)) = crate::loader::where_the_total_mass_overflows(masses) {
-            return Err(self.err(
-                l.node,
-                format!(
-                    "the mass of link {} ({} kg) makes the robot's total mass overflow f64",
-                    quote(l.name),
-                    num(mass)
-                ),
-            ));
-        }
         let mut joints: Vec<JointData> = Vec::new();
         let mut joint_names: BTreeMap<&str, ()> = BTreeMap::new();
         let mut parent_joint: Vec<Option<usize>> = std::vec![None; links.len()];

@@ -52,8 +52,10 @@
 //! friction, velocity or effort, `lower > upper`, inertias that are not
 //! physically possible (the YAML loader's checks and messages;
 //! [`UrdfOptions::accept_nonphysical_inertia`] turns them into warnings),
-//! numbers that are not finite, `rpy` angles beyond ±1e6 rad
-//! ([`MAX_JOINT_VALUE`](crate::model::MAX_JOINT_VALUE)), missing required
+//! numbers that are not finite or subnormal, `rpy` angles beyond ±1e6 rad
+//! ([`MAX_JOINT_VALUE`](crate::model::MAX_JOINT_VALUE)), other numbers
+//! beyond ±1e9 but a `<limit>`'s, which is only compared with
+//! ([`MAX_MAGNITUDE`](crate::model::MAX_MAGNITUDE)), missing required
 //! attributes, xacro macros (run `xacro` first), DTDs and malformed XML.
 //! Ignored: `visual`, `collision` (and so every mesh), `material`,
 //! `gazebo`, `transmission`, `calibration`, `safety_controller` and any
@@ -270,7 +272,12 @@ impl<'a> Reader<'a, '_> {
                 format!("{what} must be finite, found {}", num(v)),
             ));
         }
-        if let Some(why) = crate::loader::subnormal_error(v) {
+        // A `<limit>` is only compared with (URDFs write `1e16` for "none").
+        let beyond = || match node.tag_name().name() {
+            "limit" => None,
+            _ => crate::loader::magnitude_error(v, ""),
+        };
+        if let Some(why) = crate::loader::subnormal_error(v).or_else(beyond) {
             return Err(self.err_attr(node, attr, format!("{what} = {why}")));
         }
         Ok(v)
@@ -307,7 +314,12 @@ impl<'a> Reader<'a, '_> {
                     format!("{what} must be finite, found {}", quote(word)),
                 ));
             }
-            if let Some(why) = crate::loader::subnormal_error(v) {
+            // Angles are bounded tighter, by `origin`.
+            let beyond = || match attr {
+                "rpy" => None,
+                _ => crate::loader::magnitude_error(v, ""),
+            };
+            if let Some(why) = crate::loader::subnormal_error(v).or_else(beyond) {
                 return Err(self.err_attr(node, attr, format!("{what} = {why}")));
             }
             if let Some(slot) = out.get_mut(i) {
