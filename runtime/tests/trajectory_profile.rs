@@ -360,3 +360,24 @@ fn profiles_clamp_time_and_never_return_nan() {
         }
     }
 }
+
+#[test]
+fn ratios_that_overflow_are_said_so_not_written_inf() {
+    // Finite inputs whose ratio is not: a length of 1e9 in 1e-300 s, a
+    // peak speed of 1e9 at an acceleration of 1e-300.
+    let too_short = Profile::two_segment_quintic(1e9, 1e-300, 1.0).unwrap_err();
+    assert!(matches!(too_short, TrajectoryError::PeakSpeedTooLow { .. }), "{too_short:?}");
+    let msg = too_short.to_string();
+    assert!(msg.contains("the mean speed (length / duration) overflows f64"), "{msg}");
+    assert!(msg.contains("1000000000") && msg.contains("1e-300 s"), "{msg}");
+    let unreachable = Profile::trapezoidal(1.0, 1e9, 1e-300).unwrap_err();
+    assert!(matches!(unreachable, TrajectoryError::PeakSpeedUnreachable { .. }), "{unreachable:?}");
+    let msg = unreachable.to_string();
+    assert!(msg.contains("take a length v²/a beyond f64's range)"), "{msg}");
+    for msg in [too_short.to_string(), msg] {
+        assert!(!msg.contains("inf") && !msg.contains("NaN"), "{msg}");
+    }
+    // A ratio that fits is still written out.
+    let msg = Profile::trapezoidal(1.0, 0.3, 0.05).unwrap_err().to_string();
+    assert!(msg.contains("v²/a = 1.79999"), "{msg}");
+}

@@ -218,6 +218,20 @@ impl fmt::Display for TrajectoryError {
                 "the motion's velocity, acceleration or jerk overflows f64 \
                  (the duration is far too short or too long for the distance)",
             ),
+            // Finite inputs whose ratio is not (a length of 1e9 in 1e-300 s):
+            // said so, not "inf".
+            PeakSpeedTooLow { profile, length, duration, .. }
+            | PeakSpeedTooHigh { profile, length, duration, .. }
+                if !(length / duration).is_finite() =>
+            {
+                write!(
+                    f,
+                    "{profile} profile over length {} in {} s: the mean speed (length / \
+                     duration) overflows f64: the duration is far too short for the length",
+                    r(length),
+                    r(duration)
+                )
+            }
             PeakSpeedTooLow { profile, length, duration, peak_speed, min_speed } => {
                 let mean = r(length / duration);
                 let (length, duration, peak_speed, min_speed) =
@@ -257,17 +271,21 @@ impl fmt::Display for TrajectoryError {
                     ),
                 }
             }
-            PeakSpeedUnreachable { length, peak_speed, peak_acceleration, max_speed } => write!(
-                f,
-                "trapezoidal profile over length {}: peak speed {} cannot be reached at \
-                 acceleration {} (accelerating to it and braking from it take a length v²/a = \
-                 {}); the highest reachable peak speed is {}",
-                r(length),
-                r(peak_speed),
-                r(peak_acceleration),
-                r(peak_speed / peak_acceleration * peak_speed),
-                r(max_speed)
-            ),
+            PeakSpeedUnreachable { length, peak_speed, peak_acceleration, max_speed } => {
+                write!(
+                    f,
+                    "trapezoidal profile over length {}: peak speed {} cannot be reached at \
+                     acceleration {} (accelerating to it and braking from it take a length v²/a ",
+                    r(length),
+                    r(peak_speed),
+                    r(peak_acceleration),
+                )?;
+                match peak_speed / peak_acceleration * peak_speed {
+                    needed if needed.is_finite() => write!(f, "= {}", r(needed))?,
+                    _ => f.write_str("beyond f64's range")?,
+                }
+                write!(f, "); the highest reachable peak speed is {}", r(max_speed))
+            }
             NotARotation { pose, deviation } => write!(
                 f,
                 "the {pose} orientation is not a rotation matrix (deviation {deviation} from \
