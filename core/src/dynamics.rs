@@ -362,9 +362,9 @@ impl DynamicNewtonEuler {
     /// the first) that is not positive relative to `M`'s largest diagonal
     /// entry. That joint's pivot is its inertia with the joints after it
     /// free: zero when it moves no mass and no motor inertia at all (its
-    /// own diagonal entry is zero too), too small beside the largest to
-    /// survive in `f64` (its diagonal entry positive but `1e-12` of the
-    /// largest or less), or zero when the joints after it can move back
+    /// own diagonal entry is zero too), too small to tell from the rounding
+    /// of the largest entries (its diagonal entry positive but `1e-12` of
+    /// the largest or less), or zero when the joints after it can move back
     /// whatever it moves (a later joint on its axis with nothing massive
     /// between them). Forward dynamics and `M⁻¹` do not exist for such a
     /// robot.
@@ -383,9 +383,9 @@ impl DynamicNewtonEuler {
         let joint = (0..n).rev().find(|&j| mass.get(j * n + j).is_none_or(|&d| negligible(d)))?;
         Some(match diagonal.get(joint) {
             Some(&d) if !negligible(d) => MassMatrixDefect::Redundant { joint },
-            // Some inertia, but beside the largest joint's f64 keeps none
-            // of it through the factorisation: a wrong unit somewhere, as
-            // often as not (a mass in g, a length in mm).
+            // Some inertia, but no more than the rounding of the largest
+            // entries: a wrong unit somewhere, as often as not (a mass in g,
+            // a length in mm).
             Some(&d) if d > 0.0 => MassMatrixDefect::Negligible { joint },
             _ => MassMatrixDefect::NoInertia { joint },
         })
@@ -410,8 +410,8 @@ pub enum MassMatrixDefect {
         joint: usize,
     },
     /// joint `joint` (0-based) moves some inertia, but less than `1e-12`
-    /// of the largest diagonal entry of `M`: beside the other joints' that
-    /// is none in `f64`
+    /// of the largest diagonal entry of `M`: too little to tell from that
+    /// entry's rounding in `f64`
     Negligible {
         /// the joint, 0-based
         joint: usize,
@@ -445,8 +445,8 @@ impl MassMatrixDefect {
         match self {
             MassMatrixDefect::NoInertia { .. } => "moves no mass and no motor inertia",
             MassMatrixDefect::Negligible { .. } => {
-                "moves an inertia less than 1e-12 of the largest joint's, which f64 cannot tell \
-                 from none beside it"
+                "moves an inertia less than 1e-12 of the largest joint's, too little to tell \
+                 from the rounding of that one"
             }
             MassMatrixDefect::Redundant { .. } => {
                 "moves only what the joints after it can move back (a later joint on its axis, \

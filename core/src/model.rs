@@ -42,7 +42,7 @@ pub const MAX_JOINT_VALUE: f64 = 1e6;
 /// it keeps what the dynamics multiply out of a robot's values inside the
 /// range of `f32` (`3.4e38`), which generated code runs on too: the
 /// inertia of a `1e9` kg link `1e9` m from the axis is `1e27` kg·m², and
-/// over 1,000 joints `1e36`. Without it a mass of `1e39` kg loads, and every
+/// of 1,000 such links in a chain `1e36`. Without it a mass of `1e39` kg loads, and every
 /// `f32` result of the generated code is infinite or NaN.
 pub const MAX_MAGNITUDE: f64 = 1e9;
 

@@ -93,10 +93,9 @@ pub fn singular_mass_matrix(robot: &Robot) -> Option<String> {
     let state = match defect {
         // Its pivot may still be exact (a tiny joint after a huge one): a
         // robot file this lopsided has a wrong unit more often than not.
-        MassMatrixDefect::Negligible { .. } => format!(
-            "as good as singular at q = 0 (joint {number} ({name}) {does}): sums of its entries \
-             lose that joint's inertia to rounding"
-        ),
+        MassMatrixDefect::Negligible { .. } => {
+            format!("as good as singular at q = 0 (joint {number} ({name}) {does})")
+        }
         _ => format!(
             "singular at q = 0 (joint {number} ({name}) {does}), so forward dynamics and M⁻¹ do \
              not exist (`eval` refuses them, `generate` and `#[robot_dynamics]` refuse the robot, \
