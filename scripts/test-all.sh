@@ -31,4 +31,9 @@ echo "== no_std binary (tests/no_std_check)"
 cargo build --manifest-path tests/no_std_check/Cargo.toml --release \
     --target-dir target/no_std_check
 target/no_std_check/release/robodyn-no-std-check
-echo "no_std binary built and ran"
+# Again with AVX2 and FMA, where the batch helpers pack and unpack states by
+# blocks and transposes (another path) and f32 fuses: no panic there either.
+RUSTFLAGS="-C target-feature=+avx2,+fma" cargo build \
+    --manifest-path tests/no_std_check/Cargo.toml --release --target-dir target/no_std_check_fma
+target/no_std_check_fma/release/robodyn-no-std-check
+echo "no_std binary built and ran (default target, and +avx2,+fma)"

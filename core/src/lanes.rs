@@ -412,8 +412,10 @@ macro_rules! lanes {
                 }
                 for (state, row) in out.iter_mut().zip(<$simd>::transpose(columns)) {
                     let tail = state.as_mut_slice().as_chunks_mut::<$lanes>().1;
-                    for (slot, x) in tail.iter_mut().zip(row.to_array()) {
-                        *slot = x;
+                    // One copy of the row's first entries, not an entry at a
+                    // time: two stores for the 6 `f32` of a PUMA 560 state.
+                    if let Some(row) = row.to_array().get(..tail.len()) {
+                        tail.copy_from_slice(row);
                     }
                 }
             }

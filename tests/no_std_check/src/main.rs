@@ -14,7 +14,8 @@
 use core::hint::black_box;
 use robodyn::lanes::{F32x8, F64x4};
 use robodyn::nalgebra::{SMatrix, SVector};
-use robodyn::{batch, Dynamics, Real, ToolKinematics};
+use robodyn::batch::{self, Batch};
+use robodyn::{Dynamics, Real, ToolKinematics};
 
 #[robodyn::robot_dynamics("../../robots/puma560.yaml")]
 struct Puma560;
@@ -85,7 +86,22 @@ where
         batch::gravity(robot, &states, &mut out[..3]),
     ];
     let errors = results.iter().filter(|r| r.is_err()).count();
-    total + out.iter().map(|v| v.sum()).sum::<f64>() + m[6].sum() + errors as f64
+    total += out.iter().map(|v| v.sum()).sum::<f64>() + m[6].sum() + errors as f64;
+
+    // `f32` states in `F32x8` lanes: eleven, one whole pass and a padded one.
+    let states = black_box([SVector::<f32, N>::repeat(0.1); 11]);
+    let mut out = [SVector::<f32, N>::zeros(); 11];
+    let mut m = [SMatrix::<f32, N, N>::zeros(); 11];
+    let results = [
+        Batch::<F32x8>::inverse_dynamics(robot, &states, &states, &states, &mut out),
+        Batch::<F32x8>::coriolis(robot, &states, &states, &mut out),
+        Batch::<F32x8>::gravity(robot, &states, &mut out),
+        Batch::<F32x8>::mass_matrix(robot, &states, &mut m),
+        Batch::<F32x8>::gravity(robot, &states, &mut out[..3]),
+    ];
+    let errors = results.iter().filter(|r| r.is_err()).count();
+    let sums = out.iter().map(|v| f64::from(v.sum())).sum::<f64>() + f64::from(m[10].sum());
+    total + sums + errors as f64
 }
 
 extern "C" {
