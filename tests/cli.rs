@@ -472,9 +472,8 @@ fn robots_beyond_the_joint_limits_are_refused_at_once() {
 
 #[test]
 fn convert_refuses_a_urdf_it_could_not_read_back() {
-    // A link of 1e9 kg whose centre of mass is 1e9 m out: its inertia about
-    // the joint (1e27 kg·m²) holds that about the centre of mass (1 kg·m²)
-    // to no digit, and URDF wants the latter back.
+    // A centre of mass 1e9 m out, at the bound: in the URDF's link frame it
+    // is 1e9 + 0.1 m out, beyond it, so the URDF would not read back.
     let path = temp_file(
         "far_out.yaml",
         "name: far_out\njoints:\n  - {a: 0.1, link: {mass: 1e9, com: [1e9, 0, 0], inertia: \
@@ -483,7 +482,8 @@ fn convert_refuses_a_urdf_it_could_not_read_back() {
     let (code, out, err) = robodyn(&["convert", path.to_str().expect("utf-8"), "--to", "urdf"]);
     assert_eq!(code, 1);
     assert!(out.is_empty(), "{out}");
-    assert!(err.contains("far_out.yaml: cannot be converted to URDF: "), "{err}");
+    assert!(err.contains("far_out.yaml: cannot be converted to URDF: reading it back"), "{err}");
+    assert!(err.contains("<origin xyz> = 1000000000.1 is beyond ±1e9"), "{err}");
 }
 
 #[test]

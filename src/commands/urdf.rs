@@ -73,12 +73,13 @@ pub fn convert_to_urdf(robot_path: &Path, output: Option<&Path>) -> Result<Strin
         }
     };
     let text = urdf::to_urdf(&robot, &robot_path.display().to_string());
-    // Read back before it is written: a robot whose derived URDF values
-    // overflow f64 (an inertia about the joint of a link 1e308 m long, say)
-    // would otherwise be written with `NaN`s that no URDF reader takes.
+    // Read back before it is written: a value URDF's frames derive from the
+    // robot's (a centre of mass moved into the joint's frame) can fall
+    // outside what a robot file may hold, and would otherwise be written
+    // into a file that robodyn itself refuses.
     if let Err(e) = Robot::from_urdf_str(&text, "the converted URDF") {
         return Err(format!(
-            "{}: cannot be converted to URDF: {e} (the robot's values are too large for f64?)",
+            "{}: cannot be converted to URDF: reading it back fails: {e}",
             robot_path.display()
         ));
     }
