@@ -308,20 +308,28 @@ fn load_values_beyond_the_bound_are_errors_at_the_value() {
         let l = text.lines().nth(line - 1).expect("the line");
         l.find(needle).expect("the value on its line") + 1
     };
-    let text = scenario(GOOD)
-        + "loads:\n  - {name: unloaded}\n  - {name: a planet, payload: {mass: 1e306}}\n";
-    let e = error_of("overflow", &text);
-    let line = text.lines().position(|l| l.contains("a planet")).expect("the load") + 1;
-    let at = format!("{line}:{}: ", column_of(&text, line, "1e306"));
-    assert!(e.starts_with(&at), "{e}");
-    assert!(e.contains("loads[1].payload.mass = 1e306 kg is beyond ±1e9 kg"), "{e}");
-    let text = scenario(GOOD)
-        + "loads:\n  - {name: unloaded}\n  - name: a twist\n    tool_moment: [0, 0, 1e308]\n";
-    let e = error_of("overflow_moment", &text);
-    let line = text.lines().position(|l| l.contains("tool_moment")).expect("the moment") + 1;
-    let at = format!("{line}:{}: ", column_of(&text, line, "1e308"));
-    assert!(e.starts_with(&at), "{e}");
-    assert!(e.contains("loads[1].tool_moment[2] = 1e308 is beyond ±1e9"), "{e}");
+    let cases = [
+        (
+            "overflow",
+            "  - {name: a planet, payload: {mass: 1e306}}\n",
+            "1e306",
+            "loads[1].payload.mass = 1e306 kg is beyond ±1e9 kg",
+        ),
+        (
+            "overflow_moment",
+            "  - name: a twist\n    tool_moment: [0, 0, 1e308]\n",
+            "1e308",
+            "loads[1].tool_moment[2] = 1e308 is beyond ±1e9",
+        ),
+    ];
+    for (name, load, value, message) in cases {
+        let text = scenario(GOOD) + "loads:\n  - {name: unloaded}\n" + load;
+        let e = error_of(name, &text);
+        let line = text.lines().position(|l| l.contains(value)).expect("the value") + 1;
+        let at = format!("{line}:{}: ", column_of(&text, line, value));
+        assert!(e.starts_with(&at), "{e}");
+        assert!(e.contains(message), "{e}");
+    }
     // At the bound itself, a scenario that runs.
     let text = scenario(GOOD)
         + "loads:\n  - {name: unloaded}\n  - name: a push\n    tool_force: [0, 0, 1e9]\n";

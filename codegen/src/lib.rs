@@ -230,7 +230,8 @@ impl GeneratedRobot {
             .iter()
             .map(|spec| {
                 let traced = trace_function(&chain, spec.traced);
-                if has_non_finite_constant(&traced) {
+                let constants = reachable_constants(&traced);
+                if constants.iter().any(|c| !c.is_finite()) {
                     let defect = robodyn_core::DynamicNewtonEuler::new(robot).mass_matrix_defect();
                     let singular_joint = defect.and_then(|defect| {
                         let joint = defect.joint()?;
@@ -245,7 +246,7 @@ impl GeneratedRobot {
                     });
                 }
                 let generic = spec.trait_.scalar().is_some();
-                let beyond_f32 = reachable_constants(&traced).find(|c| (*c as f32).is_infinite());
+                let beyond_f32 = constants.into_iter().find(|c| (*c as f32).is_infinite());
                 if let (true, Some(constant)) = (generic, beyond_f32) {
                     return Err(GenerateError::BeyondF32 {
                         robot: robot.name.clone(),
@@ -370,20 +371,19 @@ impl Context<'_> {
     }
 }
 
-/// Whether an output of `traced` needs a constant that is not a finite
-/// number (which has no Rust literal, and would make every result NaN).
-fn has_non_finite_constant(traced: &Traced) -> bool {
-    reachable_constants(traced).any(|c| !c.is_finite())
-}
-
-/// The constants the outputs of `traced` need, in graph order.
-fn reachable_constants(traced: &Traced) -> impl Iterator<Item = f64> + '_ {
+/// The constants the outputs of `traced` need, in graph order: each must be
+/// a finite number (one that is not has no Rust literal, and would make
+/// every result NaN), and in a function generic over the number type one
+/// that `f32` holds.
+fn reachable_constants(traced: &Traced) -> Vec<f64> {
     let usage = usage::Usage::of(&traced.graph, &traced.outputs);
     let nodes = traced.graph.nodes().iter().zip(usage.reachable);
-    nodes.filter_map(|(node, reachable)| match node {
-        expr::Node::Constant(bits) if reachable => Some(f64::from_bits(*bits)),
-        _ => None,
-    })
+    nodes
+        .filter_map(|(node, reachable)| match node {
+            expr::Node::Constant(bits) if reachable => Some(f64::from_bits(*bits)),
+            _ => None,
+        })
+        .collect()
 }
 
 /// The `fn` item of one row of the table, from its trace.
