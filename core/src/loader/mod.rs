@@ -245,35 +245,33 @@ impl RobotFormat {
     }
 }
 
-/// Why a finite `value` is no number for a robot or a scenario: `None`
-/// unless it is subnormal (not zero, below `f64::MIN_POSITIVE`, 2.2e-308),
-/// where `f64` keeps few digits and no product of it with a robot's other
-/// values is meaningful (a mass of 1e-320 loads, then every mass matrix is
-/// singular); the rest of a sentence that names the value first. For both
-/// loaders and the scenario reader.
-pub fn subnormal_error(value: f64) -> Option<String> {
-    (value != 0.0 && value.abs() < f64::MIN_POSITIVE).then(|| {
-        format!(
-            "{} is subnormal (below 2.2e-308, where f64 keeps few digits): write 0 or a larger \
-             value",
-            crate::readable::Readable(value)
-        )
-    })
-}
-
-/// Why a finite, normal `value` (in SI units, `unit` its suffix in
-/// messages: `" kg"`, or `""` when the field says it) is no number for a
-/// robot or a scenario: `None` within ±[`MAX_MAGNITUDE`](crate::model::MAX_MAGNITUDE),
-/// else the rest of a sentence that names the value first. For both
-/// loaders and the scenario reader, beside [`subnormal_error`].
-pub fn magnitude_error(value: f64, unit: &str) -> Option<String> {
+/// Why a finite `value` is no number for a robot or a scenario, as the rest
+/// of a sentence that names the value first; `None` when it is one. For
+/// both loaders and the scenario reader.
+///
+/// - Subnormal (not zero, below `f64::MIN_POSITIVE`, 2.2e-308): `f64` keeps
+///   few digits there, and no product of it with a robot's other values is
+///   meaningful (a mass of 1e-320 loads, then every mass matrix is
+///   singular).
+/// - With `bounded`, beyond ±[`MAX_MAGNITUDE`](crate::model::MAX_MAGNITUDE)
+///   (`value` in SI units, `unit` its suffix in the message: `" kg"`, or
+///   `""` where the field says it). Unbounded are the angles, which the
+///   fields that read them bound tighter, and a URDF's `<limit>`, which is
+///   only compared with.
+pub fn value_error(value: f64, unit: &str, bounded: bool) -> Option<String> {
     use crate::model::MAX_MAGNITUDE;
-    (value.abs() > MAX_MAGNITUDE).then(|| {
+    let readable = crate::readable::Readable(value);
+    if value != 0.0 && value.abs() < f64::MIN_POSITIVE {
+        return Some(format!(
+            "{readable} is subnormal (below 2.2e-308, where f64 keeps few digits): write 0 or a \
+             larger value"
+        ));
+    }
+    (bounded && value.abs() > MAX_MAGNITUDE).then(|| {
         format!(
-            "{}{unit} is beyond ±{MAX_MAGNITUDE:e}{unit}, the largest value a robot or scenario \
-             file may give (in SI units; it keeps the dynamics' products of them inside f32's \
-             range)",
-            crate::readable::Readable(value)
+            "{readable}{unit} is beyond ±{MAX_MAGNITUDE:e}{unit}, the largest value a robot or \
+             scenario file may give (in SI units; it keeps the dynamics' products of them inside \
+             f32's range)"
         )
     })
 }

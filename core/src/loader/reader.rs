@@ -250,17 +250,11 @@ impl<'a> Reader<'a> {
         self.in_range(n, path, v, dim)
     }
 
-    /// `v` unless it is subnormal ([`super::subnormal_error`]) or, but for
-    /// an angle, beyond ±[`MAX_MAGNITUDE`](crate::model::MAX_MAGNITUDE)
-    /// ([`super::magnitude_error`]): an error at `n`. (An angle is bounded
-    /// by the field that reads it, tighter: `alpha`, `offset`, `rpy`,
-    /// a path's joint values.)
+    /// `v` unless [`super::value_error`] refuses it (an angle unbounded
+    /// there: the field that reads it bounds it tighter, `alpha`, `offset`,
+    /// `rpy`, a path's joint values): an error at `n`.
     fn in_range(&self, n: &Node, path: &str, v: f64, dim: Dim) -> R<f64> {
-        let beyond = || match dim {
-            Dim::Angle => None,
-            _ => super::magnitude_error(v, dim.si()),
-        };
-        match super::subnormal_error(v).or_else(beyond) {
+        match super::value_error(v, dim.si(), dim != Dim::Angle) {
             Some(why) => Err(self.err(n, format!("{path} = {why}"))),
             None => Ok(v),
         }

@@ -273,11 +273,8 @@ impl<'a> Reader<'a, '_> {
             ));
         }
         // A `<limit>` is only compared with (URDFs write `1e16` for "none").
-        let beyond = || match node.tag_name().name() {
-            "limit" => None,
-            _ => crate::loader::magnitude_error(v, ""),
-        };
-        if let Some(why) = crate::loader::subnormal_error(v).or_else(beyond) {
+        let bounded = node.tag_name().name() != "limit";
+        if let Some(why) = crate::loader::value_error(v, "", bounded) {
             return Err(self.err_attr(node, attr, format!("{what} = {why}")));
         }
         Ok(v)
@@ -315,11 +312,7 @@ impl<'a> Reader<'a, '_> {
                 ));
             }
             // Angles are bounded tighter, by `origin`.
-            let beyond = || match attr {
-                "rpy" => None,
-                _ => crate::loader::magnitude_error(v, ""),
-            };
-            if let Some(why) = crate::loader::subnormal_error(v).or_else(beyond) {
+            if let Some(why) = crate::loader::value_error(v, "", attr != "rpy") {
                 return Err(self.err_attr(node, attr, format!("{what} = {why}")));
             }
             if let Some(slot) = out.get_mut(i) {
