@@ -89,17 +89,14 @@ pub fn singular_mass_matrix(robot: &Robot) -> Option<String> {
         );
     };
     let name = robot.joint_names.get(joint).map_or("", String::as_str);
-    let (number, does) = (joint + 1, defect.what_the_joint_does());
+    let why = format!("joint {} ({name}) {}", joint + 1, defect.what_the_joint_does());
     let state = match defect {
         // Its pivot may still be exact (a tiny joint after a huge one): a
         // robot file this lopsided has a wrong unit more often than not.
-        MassMatrixDefect::Negligible { .. } => {
-            format!("as good as singular at q = 0 (joint {number} ({name}) {does})")
-        }
+        MassMatrixDefect::Negligible { .. } => format!("as good as singular at q = 0 ({why})"),
         _ => format!(
-            "singular at q = 0 (joint {number} ({name}) {does}), so forward dynamics and M⁻¹ do \
-             not exist (`eval` refuses them, `generate` and `#[robot_dynamics]` refuse the robot, \
-             `simulate` stops)"
+            "singular at q = 0 ({why}), so forward dynamics and M⁻¹ do not exist (`eval` refuses \
+             them, `generate` and `#[robot_dynamics]` refuse the robot, `simulate` stops)"
         ),
     };
     Some(format!("the mass matrix is {state}: {}", defect.remedy()))
