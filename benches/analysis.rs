@@ -20,6 +20,10 @@
 //!   runs, one thread then two (minimum, median, 90th percentile, and the
 //!   median of the pairs' ratios): on a shared host the times of one run
 //!   spread over 2x, and a mean hides which runs had a second core;
+//! - `analysis/no_dynamics`: the same loop with dynamics that cost nothing
+//!   (every torque zero, [`NoDynamics`]): the floor under anything the
+//!   robot's dynamics could gain; with `--bench`, it then prints the wall
+//!   time of 1,000 interleaved pairs, the analysis then this;
 //! - `analysis/line_sampler`: the `LineSampler` alone, four samples a call
 //!   as the analysis asks for them (inverse kinematics in `F64x4` lanes,
 //!   joint rates, Jacobian): what the analysis spends on the path, without
@@ -32,8 +36,10 @@
 use criterion::Criterion;
 use robodyn::analysis::{CartesianSampler, LineSampler, Load, LoadCase, PathAnalysis, PathSampler};
 use robodyn::kinematics::{Kinematics, SphericalWristIk};
-use robodyn::nalgebra::{Isometry3, Rotation3, SVector, Vector3};
+use robodyn::lanes::F64x4;
+use robodyn::nalgebra::{Isometry3, Rotation3, SMatrix, SVector, Vector3};
 use robodyn::trajectory::{CartesianLine, Profile};
+use robodyn::Dynamics;
 use robodyn_testkit::{elbow_down_start, robot};
 use std::f64::consts::PI;
 use std::hint::black_box;
@@ -43,6 +49,53 @@ use std::time::{Duration, Instant};
 /// the scenario's base only translates, so it is the world's.
 #[robodyn::robot_dynamics("robots/seed_arm.yaml")]
 struct SeedArm;
+
+/// Dynamics that cost nothing: every torque, matrix and derivative zero.
+/// The analysis run on it is what the analysis costs besides the robot's
+/// dynamics (the loads' torques, `-J^T w`, still computed).
+struct NoDynamics;
+
+impl Dynamics<6, F64x4> for NoDynamics {
+    fn inverse_dynamics(
+        &self,
+        _: &SVector<F64x4, 6>,
+        _: &SVector<F64x4, 6>,
+        _: &SVector<F64x4, 6>,
+    ) -> SVector<F64x4, 6> {
+        SVector::zeros()
+    }
+    fn mass_matrix(&self, _: &SVector<F64x4, 6>) -> SMatrix<F64x4, 6, 6> {
+        SMatrix::zeros()
+    }
+    fn coriolis(&self, _: &SVector<F64x4, 6>, _: &SVector<F64x4, 6>) -> SVector<F64x4, 6> {
+        SVector::zeros()
+    }
+    fn gravity(&self, _: &SVector<F64x4, 6>) -> SVector<F64x4, 6> {
+        SVector::zeros()
+    }
+    fn friction(&self, _: &SVector<F64x4, 6>) -> SVector<F64x4, 6> {
+        SVector::zeros()
+    }
+    fn forward_dynamics(
+        &self,
+        _: &SVector<F64x4, 6>,
+        _: &SVector<F64x4, 6>,
+        _: &SVector<F64x4, 6>,
+    ) -> SVector<F64x4, 6> {
+        SVector::zeros()
+    }
+    fn mass_matrix_inverse(&self, _: &SVector<F64x4, 6>) -> SMatrix<F64x4, 6, 6> {
+        SMatrix::zeros()
+    }
+    fn inverse_dynamics_derivatives(
+        &self,
+        _: &SVector<F64x4, 6>,
+        _: &SVector<F64x4, 6>,
+        _: &SVector<F64x4, 6>,
+    ) -> (SMatrix<F64x4, 6, 6>, SMatrix<F64x4, 6, 6>) {
+        (SMatrix::zeros(), SMatrix::zeros())
+    }
+}
 
 const SAMPLES: usize = 2001;
 
@@ -55,15 +108,18 @@ struct Scenario {
     gravity_world: Vector3<f64>,
 }
 
-/// Prints the wall times of 1,000 pairs of runs, `one` then `two`, after
-/// 100 pairs of warm-up.
-fn interleaved<T>(one: &dyn Fn() -> T, two: &dyn Fn() -> T) {
+/// Prints the wall times of 1,000 pairs of runs, `one` then `two` (named
+/// by the labels), after 100 pairs of warm-up.
+fn interleaved<T, U>(
+    (one_label, one): (&str, &dyn Fn() -> T),
+    (two_label, two): (&str, &dyn Fn() -> U),
+) {
     const PAIRS: usize = 1000;
-    let time = |run: &dyn Fn() -> T| {
+    fn time<R>(run: &dyn Fn() -> R) -> f64 {
         let began = Instant::now();
         black_box(run());
         began.elapsed().as_secs_f64() * 1e3
-    };
+    }
     for _ in 0..100 {
         time(one);
         time(two);
@@ -81,13 +137,11 @@ fn interleaved<T>(one: &dyn Fn() -> T, two: &dyn Fn() -> T) {
     };
     println!("\n| analysis, {PAIRS} interleaved pairs | minimum | median | 90th percentile |");
     println!("|---|---|---|---|");
-    for (label, times) in
-        [("one thread (`run`), ms", &mut ones), ("two threads (`run_parallel`), ms", &mut twos)]
-    {
+    for (label, times) in [(one_label, &mut ones), (two_label, &mut twos)] {
         let (min, median, p90) = (quantile(times, 0.0), quantile(times, 0.5), quantile(times, 0.9));
         println!("| {label} | {min:.3} | {median:.3} | {p90:.3} |");
     }
-    println!("| one over two, per pair | | {:.2}x | |", quantile(&mut ratios, 0.5));
+    println!("| the first over the second, per pair | | {:.2}x | |", quantile(&mut ratios, 0.5));
 }
 
 fn scenario() -> Scenario {
@@ -142,14 +196,39 @@ fn main() {
     };
     assert_eq!(run_on_two(), run(), "two threads give one thread's results");
 
+    let free = PathAnalysis::new(&NoDynamics, s.gravity_world);
+    let run_without_dynamics = || {
+        let mut cases = s.loads.map(LoadCase::new);
+        let mut path = LineSampler::new(black_box(&s.line), &s.ik, black_box(&s.start));
+        free.run(&mut path, &mut cases, |_| {}).expect("the scenario runs");
+        cases
+    };
+    // The loads' part of the torques is all that is left of them.
+    let without = run_without_dynamics();
+    assert!(without.iter().all(|case| case.statistics.samples() == SAMPLES));
+    assert_eq!(without[0].statistics.joints()[1].max_torque, 0.0, "no load, no torque");
+    assert!(without[2].statistics.joints()[1].max_torque > 0.0, "10 kg on the tool");
+
     let mut group = c.benchmark_group("analysis");
     group.bench_function("default", |b| b.iter(run));
     group.bench_function("two_threads", |b| b.iter(run_on_two));
+    group.bench_function("no_dynamics", |b| b.iter(run_without_dynamics));
     // `cargo test --benches` runs each benchmark once and measures nothing.
     let filter: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with('-')).collect();
-    let wanted = filter.is_empty() || filter.iter().any(|f| f.contains("two_threads"));
-    if std::env::args().any(|a| a == "--bench") && wanted {
-        interleaved(&run, &run_on_two);
+    let wanted = |name: &str| filter.is_empty() || filter.iter().any(|f| f.contains(name));
+    if std::env::args().any(|a| a == "--bench") {
+        if wanted("two_threads") {
+            interleaved(
+                ("one thread (`run`), ms", &run),
+                ("two threads (`run_parallel`), ms", &run_on_two),
+            );
+        }
+        if wanted("no_dynamics") {
+            interleaved(
+                ("the analysis (`run`), ms", &run),
+                ("the same with dynamics that cost nothing, ms", &run_without_dynamics),
+            );
+        }
     }
 
     let times: Vec<f64> =
