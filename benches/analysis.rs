@@ -55,45 +55,40 @@ struct SeedArm;
 /// dynamics (the loads' torques, `-J^T w`, still computed).
 struct NoDynamics;
 
+/// A joint vector of four states in lanes.
+type Lanes6 = SVector<F64x4, 6>;
+/// A joint matrix of four states in lanes.
+type Lanes6x6 = SMatrix<F64x4, 6, 6>;
+
 impl Dynamics<6, F64x4> for NoDynamics {
-    fn inverse_dynamics(
-        &self,
-        _: &SVector<F64x4, 6>,
-        _: &SVector<F64x4, 6>,
-        _: &SVector<F64x4, 6>,
-    ) -> SVector<F64x4, 6> {
-        SVector::zeros()
+    fn inverse_dynamics(&self, _: &Lanes6, _: &Lanes6, _: &Lanes6) -> Lanes6 {
+        Lanes6::zeros()
     }
-    fn mass_matrix(&self, _: &SVector<F64x4, 6>) -> SMatrix<F64x4, 6, 6> {
-        SMatrix::zeros()
+    fn mass_matrix(&self, _: &Lanes6) -> Lanes6x6 {
+        Lanes6x6::zeros()
     }
-    fn coriolis(&self, _: &SVector<F64x4, 6>, _: &SVector<F64x4, 6>) -> SVector<F64x4, 6> {
-        SVector::zeros()
+    fn coriolis(&self, _: &Lanes6, _: &Lanes6) -> Lanes6 {
+        Lanes6::zeros()
     }
-    fn gravity(&self, _: &SVector<F64x4, 6>) -> SVector<F64x4, 6> {
-        SVector::zeros()
+    fn gravity(&self, _: &Lanes6) -> Lanes6 {
+        Lanes6::zeros()
     }
-    fn friction(&self, _: &SVector<F64x4, 6>) -> SVector<F64x4, 6> {
-        SVector::zeros()
+    fn friction(&self, _: &Lanes6) -> Lanes6 {
+        Lanes6::zeros()
     }
-    fn forward_dynamics(
-        &self,
-        _: &SVector<F64x4, 6>,
-        _: &SVector<F64x4, 6>,
-        _: &SVector<F64x4, 6>,
-    ) -> SVector<F64x4, 6> {
-        SVector::zeros()
+    fn forward_dynamics(&self, _: &Lanes6, _: &Lanes6, _: &Lanes6) -> Lanes6 {
+        Lanes6::zeros()
     }
-    fn mass_matrix_inverse(&self, _: &SVector<F64x4, 6>) -> SMatrix<F64x4, 6, 6> {
-        SMatrix::zeros()
+    fn mass_matrix_inverse(&self, _: &Lanes6) -> Lanes6x6 {
+        Lanes6x6::zeros()
     }
     fn inverse_dynamics_derivatives(
         &self,
-        _: &SVector<F64x4, 6>,
-        _: &SVector<F64x4, 6>,
-        _: &SVector<F64x4, 6>,
-    ) -> (SMatrix<F64x4, 6, 6>, SMatrix<F64x4, 6, 6>) {
-        (SMatrix::zeros(), SMatrix::zeros())
+        _: &Lanes6,
+        _: &Lanes6,
+        _: &Lanes6,
+    ) -> (Lanes6x6, Lanes6x6) {
+        (Lanes6x6::zeros(), Lanes6x6::zeros())
     }
 }
 
