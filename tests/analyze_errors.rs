@@ -243,7 +243,7 @@ fn positioned_errors() {
 }
 
 #[test]
-fn a_line_needs_a_six_joint_spherical_wrist_arm() {
+fn a_line_needs_a_six_joint_arm_and_a_start_without_a_spherical_wrist() {
     let planar = Path::new(ROOT).join("robots/planar2.yaml").display().to_string();
     let text = scenario(GOOD)
         .replace(&Path::new(ROOT).join("robots/seed_arm.yaml").display().to_string(), &planar);
@@ -254,8 +254,67 @@ fn a_line_needs_a_six_joint_spherical_wrist_arm() {
     let text = scenario(GOOD)
         .replace(&Path::new(ROOT).join("robots/seed_arm.yaml").display().to_string(), &ur5);
     let e = error_of("ur5_line", &text);
-    assert!(e.starts_with("4:3: path.line cannot be run on `ur5`"), "{e}");
+    assert!(e.starts_with("4:3: path.line on `ur5` needs `start: [...]`"), "{e}");
     assert!(e.contains("wrist axes 4, 5, 6 do not meet in one point"), "{e}");
+}
+
+#[test]
+fn a_lines_start_joints_are_checked_where_they_are_written() {
+    let ur5 = Path::new(ROOT).join("robots/ur5.yaml").display().to_string();
+    let on_ur5 = |start: &str| {
+        scenario(GOOD)
+            .replace(&Path::new(ROOT).join("robots/seed_arm.yaml").display().to_string(), &ur5)
+            .replace("rpy: [pi, 0, 0]}\nprofile", &format!("rpy: [pi, 0, 0]}}\n{start}profile"))
+    };
+    let cases = [
+        (
+            "five",
+            "    start: [0, -1.2, 1.6, -1.9, -1.57]\n",
+            "7:12:",
+            "path.line.start has 5 values",
+        ),
+        (
+            "both",
+            "    elbow: up\n    start: [0, -1.2, 1.6, -1.9, -1.57, 0]\n",
+            "8:5:",
+            "path.line takes one of `elbow` (closed-form inverse kinematics) and `start`",
+        ),
+        ("a word", "    start: [0, -1.2, 1.6, -1.9, -1.57, up]\n", "7:40:", "path.line.start[5]"),
+        (
+            "beyond a million",
+            "    start: [0, -1.2, 1.6, -1.9, -1.57, 1e7]\n",
+            "7:40:",
+            "path.line.start[5] = 10000000 rad is beyond ±1000000 rad",
+        ),
+    ];
+    for (name, start, position, message) in cases {
+        let text = on_ur5(start);
+        assert!(text.contains(start), "{name}: the start was put in the scenario");
+        let e = error_of(&format!("start_{}", name.replace(' ', "_")), &text);
+        assert!(e.starts_with(position), "{name}: expected position {position} in {e}");
+        assert!(e.contains(message), "{name}: expected {message:?} in {e}");
+    }
+}
+
+#[test]
+fn a_ur5_line_out_of_reach_stops_where_newton_cannot_follow() {
+    // The UR5 reaches about 0.85 m: the line runs from 0.45 m to 1.5 m out.
+    let ur5 = Path::new(ROOT).join("robots/ur5.yaml").display().to_string();
+    let text = format!(
+        "robot: {ur5}
+path:
+  line:
+    from: {{xyz: [\"450 mm\", \"-200 mm\", \"300 mm\"], rpy: [pi, 0, 0]}}
+    to: {{xyz: [\"1500 mm\", \"-200 mm\", \"300 mm\"], rpy: [pi, 0, 0]}}
+    start: [0, -1.2, 1.6, -1.9, -1.57, 0]
+profile: {{kind: two_segment_quintic, duration: 3, peak_speed: 0.6}}
+samples: 301
+"
+    );
+    let e = error_of("ur5_far", &text);
+    assert!(e.starts_with("3:3: the path cannot be run: at t = "), "{e}");
+    assert!(e.contains("Newton's method did not reach the pose"), "{e}");
+    assert!(!e.contains("NaN") && !e.contains("inf"), "{e}");
 }
 
 #[test]

@@ -40,6 +40,37 @@ fn max_over_joints(v: &Value, load: usize, key: &str) -> f64 {
     joints.iter().map(|j| j[key].as_f64().expect(key)).fold(0.0, f64::max)
 }
 
+/// Load `load` of a 6-joint simulation report at a 10 ms step followed
+/// its path, with `analyze`'s torques.
+fn assert_tracks_analyze(v: &Value, load: usize) {
+    // RK4's global error is O(h⁴) (see rk4_converges_at_fourth_order);
+    // at the default 1 ms the seed run's error is 2.3e-12 rad, so about
+    // 2.3e-8 rad at 10 ms: the bound 1e-7 rad (0.1 µm at the arm's 1 m
+    // reach) leaves a factor 4.
+    let error = max_over_joints(v, load, "max_error");
+    assert!(error < 1e-7, "load {load}: tracking error {error:e} rad");
+    assert!(error > 0.0, "load {load}: an exact zero would mean no simulation ran");
+    // At zero error the controller's torque is the inverse dynamics of
+    // the path; the error adds M (Kp e + Kd ė): with e < 1e-7 rad,
+    // ė about w e, and M below 5 kg·m², under 1e-3 N·m.
+    let difference = max_over_joints(v, load, "max_torque_difference");
+    assert!(difference < 1e-3, "load {load}: |tau - tau_ref| {difference:e} N·m");
+    for joint in 0..6 {
+        // The step times against analyze's samples: the same peak and RMS
+        // to the sampling of a smooth curve.
+        for (simulated, analyzed) in
+            [("max_torque", "analyze_max_torque"), ("rms_torque", "analyze_rms_torque")]
+        {
+            let sim = stat(v, load, joint, simulated);
+            let ana = stat(v, load, joint, analyzed);
+            assert!(
+                (sim - ana).abs() <= 1e-3 * ana.max(1.0),
+                "load {load} joint {joint} {simulated}"
+            );
+        }
+    }
+}
+
 #[test]
 fn the_bundled_scenario_tracks_with_analyzes_torques() {
     // 10 ms rather than the default 1 ms, to keep the debug build quick.
@@ -55,28 +86,7 @@ fn the_bundled_scenario_tracks_with_analyzes_torques() {
         v["loads"].as_array().unwrap().iter().map(|l| l["name"].as_str().unwrap()).collect();
     assert_eq!(names, ["unloaded", "5 kg", "10 kg"]);
     for load in 0..3 {
-        // RK4's global error is O(h⁴) (see rk4_converges_at_fourth_order);
-        // at the default 1 ms this run's error is 2.3e-12 rad, so about
-        // 2.3e-8 rad at 10 ms: the bound 1e-7 rad (0.1 µm at the arm's 1 m
-        // reach) leaves a factor 4.
-        let error = max_over_joints(&v, load, "max_error");
-        assert!(error < 1e-7, "load {load}: tracking error {error:e} rad");
-        assert!(error > 0.0, "load {load}: an exact zero would mean no simulation ran");
-        // At zero error the controller's torque is the inverse dynamics of
-        // the path; the error adds M (Kp e + Kd ė): with e < 1e-7 rad,
-        // ė about w e, and M below 5 kg·m², under 1e-3 N·m.
-        let difference = max_over_joints(&v, load, "max_torque_difference");
-        assert!(difference < 1e-3, "load {load}: |tau - tau_ref| {difference:e} N·m");
-        for joint in 0..6 {
-            let sim = stat(&v, load, joint, "max_torque");
-            let ana = stat(&v, load, joint, "analyze_max_torque");
-            // 730 step times against analyze's 2,001 samples: the same peak
-            // to the sampling of a smooth curve
-            assert!((sim - ana).abs() <= 1e-3 * ana.max(1.0), "load {load} joint {joint}");
-            let sim = stat(&v, load, joint, "rms_torque");
-            let ana = stat(&v, load, joint, "analyze_rms_torque");
-            assert!((sim - ana).abs() <= 1e-3 * ana.max(1.0), "load {load} joint {joint} RMS");
-        }
+        assert_tracks_analyze(&v, load);
         // and analyze's own report rides along
         assert_eq!(v["analyze"]["loads"][load]["name"], names[load]);
     }
@@ -86,6 +96,42 @@ fn the_bundled_scenario_tracks_with_analyzes_torques() {
         let tau6 = stat(&v, load, 5, "max_torque");
         assert!((tau6 - moment).abs() < 1e-6, "joint 6 under load {load}: {tau6}");
     }
+}
+
+#[test]
+fn a_ur5_line_by_newtons_method_tracks_with_analyzes_torques() {
+    // No closed form for the UR5: the line runs by Newton's method from
+    // `start`. The simulation, integrating the dynamics under computed
+    // torque, must follow that path as it does a closed-form one.
+    let robot = Path::new(ROOT).join("robots/ur5.yaml");
+    let text = format!(
+        "robot: {}
+path:
+  line:
+    from: {{xyz: [\"450 mm\", \"-200 mm\", \"300 mm\"], rpy: [pi, 0, 0]}}
+    to: {{xyz: [\"350 mm\", \"200 mm\", \"400 mm\"], rpy: [pi, 0, 0]}}
+    start: [0, -1.2, 1.6, -1.9, -1.57, 0]
+profile: {{kind: two_segment_quintic, duration: 3, peak_speed: 0.25}}
+samples: 601
+loads:
+  - {{name: unloaded}}
+  - {{name: 3 kg, payload: {{mass: 3}}}}
+simulation: {{step: 0.01}}
+",
+        robot.display()
+    );
+    let path = scenario_file("ur5_newton", &text);
+    let v = json(&ok(&run(&["simulate", path_str(&path), "--json"])));
+    assert_all_finite(&v, "report");
+    assert_eq!(
+        v["analyze"]["path"]["start"],
+        serde_json::json!([0.0, -1.2, 1.6, -1.9, -1.57, 0.0])
+    );
+    for load in 0..2 {
+        assert_tracks_analyze(&v, load);
+    }
+    // The shoulder lifts the 3 kg: more torque than unloaded.
+    assert!(stat(&v, 1, 1, "max_torque") > stat(&v, 0, 1, "max_torque") + 5.0);
 }
 
 #[test]

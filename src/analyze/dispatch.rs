@@ -7,11 +7,13 @@
 //!   kinematics (generated for a bundled robot, else generic);
 //! - [`with_path`]: a [`PathJob`] on the dynamics, the kinematics and the
 //!   scenario's motion as a [`PathSampler`] (a Cartesian line through the
-//!   closed-form inverse kinematics, or a joint-space line).
+//!   closed-form inverse kinematics or Newton's method, or a joint-space
+//!   line).
 
 use super::run::{JointPath, RunError};
+use super::scenario::LineStart;
 use super::{bundled, start_configuration, Motion, Solver, MAX_JOINTS};
-use robodyn::analysis::{JointPathSampler, LineSampler, PathError, PathSampler};
+use robodyn::analysis::{JointPathSampler, LineSampler, NewtonLineSampler, PathError, PathSampler};
 use robodyn::kinematics::{Kinematics, SphericalWristIk, ToolKinematics};
 use robodyn::lanes::F64x4;
 use robodyn::nalgebra::{SVector, Vector3};
@@ -166,10 +168,32 @@ impl<J: PathJob> DynamicsJob for JointPathJob<'_, J> {
     }
 }
 
+/// `job` along a line's `sampler` on the 6-joint `robot`, with the chosen
+/// dynamics and the generic kinematics `kin` of the mounted robot.
+fn run_line<J: PathJob, P: PathSampler<6>>(
+    robot: &Robot,
+    solver: &Solver,
+    kin: &Kinematics<6>,
+    sampler: &mut P,
+    job: J,
+) -> Result<J::Output, Failure> {
+    let generated = match solver {
+        Solver::Generated(b) => Some(b.name),
+        Solver::Generic(_) => None,
+    };
+    match generated {
+        Some("seed_arm") => job.run(&bundled::SeedArm, kin, sampler),
+        Some("puma560") => job.run(&bundled::Puma560, kin, sampler),
+        _ => job.run(&generic::<6>(robot)?, kin, sampler),
+    }
+}
+
 /// Runs `job` along `motion` with the chosen dynamics. A line runs on a
-/// 6-joint arm through the closed-form inverse kinematics from the start
-/// configuration of [`start_configuration`], with the generic kinematics
-/// of the mounted robot; a joint path as [`with_dynamics`] does.
+/// 6-joint arm, with the generic kinematics of the mounted robot: through
+/// the closed-form inverse kinematics from the start configuration of
+/// [`start_configuration`] (`elbow`), or by Newton's method from the
+/// scenario's `start` joints ([`NewtonLineSampler`]); a joint path as
+/// [`with_dynamics`] does.
 pub fn with_path<J: PathJob>(
     robot: &Robot,
     solver: &Solver,
@@ -178,22 +202,22 @@ pub fn with_path<J: PathJob>(
     job: J,
 ) -> Result<J::Output, Failure> {
     match motion {
-        Motion::Line { line, elbow } => {
+        Motion::Line { line, start: LineStart::Elbow(elbow) } => {
             let kin = kinematics::<6>(robot)?;
             let ik = SphericalWristIk::new(&kin).map_err(|e| {
-                Failure::AtPath(format!("path.line cannot be run on `{}`: {e}", robot.name))
+                Failure::AtPath(format!(
+                    "path.line on `{}` needs `start: [...]`, joints near the first pose, to follow \
+                     the line by Newton's method: {e}",
+                    robot.name
+                ))
             })?;
             let start = start_configuration(&ik, line, *elbow, &Vector3::from(robot.gravity))?;
-            let mut sampler = LineSampler::new(line, &ik, &start);
-            let generated = match solver {
-                Solver::Generated(b) => Some(b.name),
-                Solver::Generic(_) => None,
-            };
-            match generated {
-                Some("seed_arm") => job.run(&bundled::SeedArm, &kin, &mut sampler),
-                Some("puma560") => job.run(&bundled::Puma560, &kin, &mut sampler),
-                _ => job.run(&generic::<6>(robot)?, &kin, &mut sampler),
-            }
+            run_line(robot, solver, &kin, &mut LineSampler::new(line, &ik, &start), job)
+        }
+        Motion::Line { line, start: LineStart::Joints(joints) } => {
+            let kin = kinematics::<6>(robot)?;
+            let start = SVector::<f64, 6>::from_fn(|i, _| joints.get(i).copied().unwrap_or(0.0));
+            run_line(robot, solver, &kin, &mut NewtonLineSampler::new(line, &kin, &start), job)
         }
         Motion::Joint(path) => with_dynamics(robot, solver, JointPathJob { path, spec, job }),
     }

@@ -43,7 +43,7 @@ use robodyn::nalgebra::{Rotation3, SVector, Vector3};
 use robodyn::trajectory::{CartesianLine, Profile};
 use robodyn::{Pose, Robot};
 use run::{Context, JointPath, LoadResult};
-use scenario::{Elbow, PathSpec, RobotResolver, RobotSource, Scenario};
+use scenario::{Elbow, LineStart, PathSpec, RobotResolver, RobotSource, Scenario};
 use std::path::{Path, PathBuf};
 
 /// Largest joint count a joint path runs with (the dispatch below).
@@ -83,7 +83,7 @@ impl Solver {
 
 /// The motion, built and checked.
 pub enum Motion {
-    Line { line: Box<CartesianLine>, elbow: Elbow },
+    Line { line: Box<CartesianLine>, start: LineStart },
     Joint(JointPath),
 }
 
@@ -244,15 +244,15 @@ pub fn build_motion(s: &Scenario, robot: &Robot) -> Result<Motion, String> {
         s.profile.error(s, s.path_pos, err).to_string()
     };
     match &s.path {
-        PathSpec::Line { from, to, elbow } => {
+        PathSpec::Line { from, to, start } => {
             if robot.dof() != 6 {
                 return Err(s
                     .error(
                         s.path_pos,
                         format!(
-                            "path.line needs a 6-joint arm with a spherical wrist (closed-form \
-                             inverse kinematics); the robot `{}` has {} joint{}: give the path \
-                             in joint space (`path: {{joint: {{from: [...], to: [...]}}}}`)",
+                            "path.line needs a 6-joint arm; the robot `{}` has {} joint{}: give \
+                             the path in joint space (`path: {{joint: {{from: [...], to: \
+                             [...]}}}}`)",
                             robot.name,
                             robot.dof(),
                             if robot.dof() == 1 { "" } else { "s" }
@@ -269,7 +269,7 @@ pub fn build_motion(s: &Scenario, robot: &Robot) -> Result<Motion, String> {
                 s.profile.spec,
             )
             .map_err(|err| e(&err))?;
-            Ok(Motion::Line { line: Box::new(line), elbow: *elbow })
+            Ok(Motion::Line { line: Box::new(line), start: start.clone() })
         }
         PathSpec::Joint { from, to } => {
             if robot.dof() > MAX_JOINTS {

@@ -1,7 +1,7 @@
 //! The report: the seed paper's Table 2 layout as text, or JSON.
 
 use super::run::LoadResult;
-use super::scenario::{Elbow, Scenario};
+use super::scenario::{Elbow, LineStart, Scenario};
 use super::{Motion, Solver};
 use robodyn::analysis::{rpy, JointStatistics, LimitKind, LimitViolation};
 use robodyn::trajectory::{CartesianLine, ProfileKind};
@@ -228,27 +228,29 @@ impl Report<'_> {
     }
 
     fn path_text(&self) -> String {
+        let list = |v: &[f64]| v.iter().map(|x| format!("{x:.4}")).collect::<Vec<_>>().join(", ");
         match self.motion {
-            Motion::Line { line, elbow } => {
+            Motion::Line { line, start: line_start } => {
                 let [start, end] = line_ends(line);
+                let branch = match line_start {
+                    LineStart::Elbow(Elbow::Down) => "elbow down".to_owned(),
+                    LineStart::Elbow(Elbow::Up) => "elbow up".to_owned(),
+                    LineStart::Joints(q) => {
+                        format!("by Newton's method from [{}] ({})", list(q), self.unit("rad", "m"))
+                    }
+                };
                 format!(
                     "line from {} rpy {}\n           to   {} rpy {}\n           {:.1} mm, \
-                     turning {:.1} deg, elbow {}",
+                     turning {:.1} deg, {branch}",
                     mm3(&start.xyz),
                     deg3(&start.rpy),
                     mm3(&end.xyz),
                     deg3(&end.rpy),
                     line.length() * 1e3,
                     line.angle().to_degrees(),
-                    match elbow {
-                        Elbow::Down => "down",
-                        Elbow::Up => "up",
-                    }
                 )
             }
             Motion::Joint(p) => {
-                let list =
-                    |v: &[f64]| v.iter().map(|x| format!("{x:.4}")).collect::<Vec<_>>().join(", ");
                 format!(
                     "joint space from [{}]\n           to   [{}] ({})",
                     list(&p.from),
@@ -457,16 +459,24 @@ impl Report<'_> {
         let s = self.scenario;
         let p = self.motion.profile();
         let path = match self.motion {
-            Motion::Line { line, elbow } => {
+            Motion::Line { line, start: line_start } => {
                 let [start, end] = line_ends(line);
-                json!({
+                let mut path = json!({
                     "kind": "line",
                     "from": {"xyz": start.xyz, "rpy": start.rpy},
                     "to": {"xyz": end.xyz, "rpy": end.rpy},
                     "length": line.length(),
                     "angle": line.angle(),
-                    "elbow": match elbow { Elbow::Down => "down", Elbow::Up => "up" },
-                })
+                });
+                let (key, value) = match line_start {
+                    LineStart::Elbow(Elbow::Down) => ("elbow", json!("down")),
+                    LineStart::Elbow(Elbow::Up) => ("elbow", json!("up")),
+                    LineStart::Joints(q) => ("start", json!(q)),
+                };
+                if let Some(fields) = path.as_object_mut() {
+                    fields.insert(key.to_owned(), value);
+                }
+                path
             }
             Motion::Joint(jp) => json!({"kind": "joint", "from": jp.from, "to": jp.to}),
         };

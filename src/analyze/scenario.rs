@@ -25,7 +25,7 @@ pub const MAX_SAMPLES: usize = 100_000_000;
 const TOP_KEYS: &[&str] =
     &["robot", "tip", "tool", "base", "path", "profile", "samples", "loads", "simulation"];
 const PATH_KEYS: &[&str] = &["line", "joint"];
-const LINE_KEYS: &[&str] = &["from", "to", "elbow"];
+const LINE_KEYS: &[&str] = &["from", "to", "elbow", "start"];
 const JOINT_KEYS: &[&str] = &["from", "to"];
 const PROFILE_KEYS: &[&str] = &["kind", "duration", "peak_speed", "peak_acceleration"];
 const LOAD_KEYS: &[&str] = &["name", "payload", "tool_force", "tool_moment"];
@@ -61,11 +61,20 @@ pub enum Elbow {
     Up,
 }
 
+/// How a line's first configuration is found.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LineStart {
+    /// the closed-form solution of the first pose on this elbow branch
+    Elbow(Elbow),
+    /// Newton's method from these joints (rad or m), for any 6-joint arm
+    Joints(Vec<f64>),
+}
+
 /// The motion.
 #[derive(Clone, Debug)]
 pub enum PathSpec {
     /// a Cartesian line between two world poses
-    Line { from: Pose, to: Pose, elbow: Elbow },
+    Line { from: Pose, to: Pose, start: LineStart },
     /// a joint-space path, one value per joint (rad or m)
     Joint { from: Vec<f64>, to: Vec<f64> },
 }
@@ -339,13 +348,24 @@ fn read_path(r: &Reader<'_>, node: &Node, robot: &Robot) -> Result<PathSpec, Loa
             let g = r.fields(line, "path.line", LINE_KEYS)?;
             let from = read_pose(r, &g, "from")?;
             let to = read_pose(r, &g, "to")?;
-            let elbow = match g.get("elbow") {
-                None => Elbow::Down,
-                Some(n) => {
-                    r.keyword(n, "path.line.elbow", &[("down", Elbow::Down), ("up", Elbow::Up)])?
+            let start = match (g.get("elbow"), g.get("start")) {
+                (Some(_), Some(_)) => {
+                    return Err(r.err(
+                        g.key_node("start").unwrap_or(line),
+                        "path.line takes one of `elbow` (closed-form inverse kinematics) and \
+                         `start` (Newton's method from those joints), found both"
+                            .to_owned(),
+                    ))
                 }
+                (None, None) => LineStart::Elbow(Elbow::Down),
+                (Some(n), None) => LineStart::Elbow(r.keyword(
+                    n,
+                    "path.line.elbow",
+                    &[("down", Elbow::Down), ("up", Elbow::Up)],
+                )?),
+                (None, Some(_)) => LineStart::Joints(read_joint_values(r, &g, "start", robot)?),
             };
-            Ok(PathSpec::Line { from, to, elbow })
+            Ok(PathSpec::Line { from, to, start })
         }
         (None, Some(joint)) => {
             let g = r.fields(joint, "path.joint", JOINT_KEYS)?;

@@ -49,6 +49,7 @@
 #![warn(missing_docs)]
 
 pub mod load;
+mod newton_line;
 #[cfg(feature = "std")]
 mod parallel;
 mod path;
@@ -59,6 +60,7 @@ pub use load::{
     joint_torques, joint_torques_at, load_torques, load_torques_in_lanes, Load, ToolLanes,
     ToolMotion, ToolState,
 };
+pub use newton_line::NewtonLineSampler;
 #[cfg(feature = "std")]
 pub use parallel::MIN_PART_SAMPLES;
 pub use path::{

@@ -256,13 +256,13 @@ impl<'a> CartesianSampler<'a> {
 }
 
 /// The error of the line's sample `c` at `t`.
-fn failure(t: f64, c: &CartesianSample, e: IkError) -> PathError {
+pub(super) fn failure(t: f64, c: &CartesianSample, e: IkError) -> PathError {
     PathError { t, position: c.position, rpy: rpy(&c.rotation), reason: PathFailure::Kinematics(e) }
 }
 
 /// The tool's twist `xd` and acceleration `xdd` (`[linear; angular]`,
 /// world frame, at the tool point) that a line's sample commands.
-fn twists(c: &CartesianSample) -> (Vector6<f64>, Vector6<f64>) {
+pub(super) fn twists(c: &CartesianSample) -> (Vector6<f64>, Vector6<f64>) {
     let v = &c.velocity;
     let w = &c.angular_velocity;
     let a = &c.acceleration;
@@ -275,7 +275,7 @@ fn twists(c: &CartesianSample) -> (Vector6<f64>, Vector6<f64>) {
 /// kinematics' check) and the rest of the tool's motion as the line
 /// commands it (`(twist, acceleration)`: [`twists`] of `c`); an error where
 /// the rates have no solution.
-fn sampled(
+pub(super) fn sampled(
     t: f64,
     c: &CartesianSample,
     q: SVector<f64, 6>,

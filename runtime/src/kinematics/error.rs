@@ -190,6 +190,25 @@ pub enum IkError {
         /// largest over smallest singular value (infinite when singular)
         condition: f64,
     },
+    /// Newton's method ([`Kinematics::solve_near_numerically`]) did not
+    /// reach the pose: out of reach, or too far from where it started
+    ///
+    /// [`Kinematics::solve_near_numerically`]: super::Kinematics::solve_near_numerically
+    NotConverged {
+        /// the tool's remaining position error, m
+        position_error: f64,
+        /// the tool's remaining rotation error, rad
+        rotation_error: f64,
+    },
+    /// along a path followed numerically, a joint moved more between two
+    /// nearby times than a continuous motion can: the solution jumped to
+    /// another branch, or the path passes a singular configuration
+    JointJump {
+        /// the joint, 0-based
+        joint: usize,
+        /// its step, rad (m for a prismatic joint)
+        step: f64,
+    },
     /// no solution branch reproduced the pose by forward kinematics (a bug:
     /// please report it with the pose)
     NotVerified {
@@ -306,6 +325,19 @@ impl fmt::Display for IkError {
                 f,
                 "singular Jacobian: smallest singular value {smallest_singular_value:.2e}, \
                  condition number {condition:.2e}"
+            ),
+            IkError::NotConverged { position_error, rotation_error } => write!(
+                f,
+                "Newton's method did not reach the pose: still {:.2e} mm and {:.2e} rad away \
+                 (out of reach, or too far from the previous sample's joints)",
+                mm(position_error),
+                rotation_error
+            ),
+            IkError::JointJump { joint, step } => write!(
+                f,
+                "joint {} moved {step:.3} between two nearby times: the solution jumped to \
+                 another branch, or the path passes a singular configuration",
+                joint + 1
             ),
             IkError::NotVerified { position_error, rotation_error } => write!(
                 f,
