@@ -335,8 +335,8 @@ impl fmt::Display for IkError {
             ),
             IkError::JointJump { joint, step } => write!(
                 f,
-                "joint {} moved {step:.3} between two nearby times: the solution jumped to \
-                 another branch, or the path passes a singular configuration",
+                "joint {} moved {step:.3} rad (m if prismatic) between two nearby times: the \
+                 solution jumped to another branch, or the path passes a singular configuration",
                 joint + 1
             ),
             IkError::NotVerified { position_error, rotation_error } => write!(
