@@ -14,9 +14,9 @@ use nalgebra::SVector;
 /// longer step means the solution jumped to another branch.
 const MAX_JOINT_STEP: f64 = 0.1;
 
-/// How many times a step between two samples may be halved: at most
-/// `2^MAX_HALVINGS` solves between two samples, then [`IkError::JointJump`]
-/// (or the solver's error).
+/// How many times a step between two samples may be halved: fewer than
+/// `2^(MAX_HALVINGS + 1)` solves between two samples, then
+/// [`IkError::JointJump`] (or the solver's error).
 const MAX_HALVINGS: u32 = 12;
 
 /// A Cartesian line through numerical inverse kinematics: the first sample
