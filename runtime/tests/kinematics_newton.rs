@@ -145,15 +145,12 @@ fn the_ur5_line_ends_on_the_same_branch_however_few_the_samples() {
         last = Some(dense.sample(line.duration() * k as f64 / 600.0).expect("dense").0.q);
     }
     let mut sparse = NewtonLineSampler::new(&line, &kin, &start);
-    sparse.sample(0.0).expect("the start");
+    let (first, _) = sparse.sample(0.0).expect("the start");
     let (end, _) = sparse.sample(line.duration()).expect("the end");
     assert_close(&end.q, &last.expect("sampled"), 1e-9, "the end's joints");
-    // Without following the line, Newton's method from the start's joints
-    // could land anywhere, or nowhere: the step it took is long.
-    assert!(
-        (end.q - kin.solve_near_numerically(&line.sample(0.0).pose(), &start).unwrap()).amax()
-            > 0.1
-    );
+    // And the two samples are far enough apart for that to take halving:
+    // their joints differ by more than the sampler's 0.1 rad step.
+    assert!((end.q - first.q).amax() > 0.1, "{}", (end.q - first.q).amax());
 }
 
 #[test]

@@ -161,11 +161,17 @@ impl<J: PathJob> DynamicsJob for JointPathJob<'_, J> {
         dynamics: &D,
         kinematics: &K,
     ) -> Result<J::Output, Failure> {
-        let end = |v: &[f64]| SVector::<f64, N>::from_fn(|i, _| v.get(i).copied().unwrap_or(0.0));
-        let line = JointLine::new(&end(&self.path.from), &end(&self.path.to), self.spec)
-            .map_err(|e| Failure::AtPath(e.to_string()))?;
+        let line =
+            JointLine::new(&joint_vector(&self.path.from), &joint_vector(&self.path.to), self.spec)
+                .map_err(|e| Failure::AtPath(e.to_string()))?;
         self.job.run(dynamics, kinematics, &mut JointPathSampler::new(&line, kinematics))
     }
+}
+
+/// A scenario's joint values (as many as the robot's joints, the reader
+/// checked) as a vector of `N`.
+fn joint_vector<const N: usize>(values: &[f64]) -> SVector<f64, N> {
+    SVector::from_fn(|i, _| values.get(i).copied().unwrap_or(0.0))
 }
 
 /// `job` along a line's `sampler` on the 6-joint `robot`, with the chosen
@@ -216,7 +222,7 @@ pub fn with_path<J: PathJob>(
         }
         Motion::Line { line, start: LineStart::Joints(joints) } => {
             let kin = kinematics::<6>(robot)?;
-            let start = SVector::<f64, 6>::from_fn(|i, _| joints.get(i).copied().unwrap_or(0.0));
+            let start = joint_vector(joints);
             run_line(robot, solver, &kin, &mut NewtonLineSampler::new(line, &kin, &start), job)
         }
         Motion::Joint(path) => with_dynamics(robot, solver, JointPathJob { path, spec, job }),

@@ -50,7 +50,8 @@ impl Kinematics<6> {
             return Err(IkError::NonFinite);
         }
         let mut q = *near;
-        for step in 0..=NEWTON_STEPS {
+        let mut steps = 0;
+        loop {
             let pose = self.forward(&q);
             let position = goal - pose.translation.vector;
             let rotation = (target.rotation * pose.rotation.inverse()).scaled_axis();
@@ -58,7 +59,8 @@ impl Kinematics<6> {
             if position_error <= NEWTON_TOLERANCE && rotation_error <= NEWTON_TOLERANCE {
                 return Ok(q);
             }
-            if step == NEWTON_STEPS || !(position_error.is_finite() && rotation_error.is_finite()) {
+            if steps == NEWTON_STEPS || !(position_error.is_finite() && rotation_error.is_finite())
+            {
                 return Err(IkError::NotConverged { position_error, rotation_error });
             }
             let error = Vector6::new(
@@ -67,8 +69,7 @@ impl Kinematics<6> {
             let dq = lu_solve(&self.jacobian(&q), &error)?;
             let longest = dq.amax();
             q += if longest > MAX_NEWTON_STEP { dq * (MAX_NEWTON_STEP / longest) } else { dq };
+            steps += 1;
         }
-        // (The loop returns at its last step.)
-        Err(IkError::NotConverged { position_error: f64::INFINITY, rotation_error: f64::INFINITY })
     }
 }
